@@ -36,6 +36,8 @@ nlohmann::json summary_json(const experiment::Scenario& s, std::uint64_t seed, c
               {"reach_ratio", mp(m.reach_ratio)},
               {"packets", med(m.packets)},
               {"time_s", med(m.time_s)},
+              {"estimate_within_half_radius", m.fraction(m.estimates_within_half)},
+              {"local_ascent_ceiling", m.fraction(m.ascent_reaches)},
               {"arrivals", m.arrivals},
               {"false_arrival_rate", m.arrivals ? static_cast<double>(m.false_arrivals) / static_cast<double>(m.arrivals) : 0.0}};
 }
@@ -54,6 +56,12 @@ void print_summary_table(std::ostream& out, const experiment::Scenario& s, std::
   out << line;
   row("final error", m.final_error_m.median(), m.final_error_m.quantile(0.9), "m");
   row("estimate error", m.estimate_error_m.median(), m.estimate_error_m.quantile(0.9), "m");
+  std::snprintf(line, sizeof line, "  %-22s %.3f  (estimate within %.2f m)\n", "half-radius success",
+                m.fraction(m.estimates_within_half), 0.5 * s.success_radius_m);
+  out << line;
+  std::snprintf(line, sizeof line, "  %-22s %.3f  (worlds where noise-free steepest ascent from the start reaches it)\n",
+                "local-ascent ceiling", m.fraction(m.ascent_reaches));
+  out << line;
   row("path length", m.path_length_m.median(), m.path_length_m.quantile(0.9), "m");
   row("path ratio", m.path_ratio.median(), m.path_ratio.quantile(0.9), "(path / straight line)");
   row("reach ratio", m.reach_ratio.median(), m.reach_ratio.quantile(0.9), "(path to first arrival / straight; inf = never)");
@@ -69,15 +77,16 @@ void print_summary_table(std::ostream& out, const experiment::Scenario& s, std::
 
 void write_episode_header(std::ostream& out) {
   out << "episode,seed,success,final_error_m,estimate_error_m,path_length_m,path_ratio,reach_ratio,packets,time_s,"
-         "iterations,holds,arrived,uncertainty_m,termination\n";
+         "iterations,holds,arrived,uncertainty_m,rejected_peaks,ascent_reaches,termination\n";
 }
 
 void write_episode_row(std::ostream& out, const experiment::EpisodeResult& r) {
   char line[512];
-  std::snprintf(line, sizeof line, "%llu,%llu,%d,%.6f,%.6f,%.6f,%.6f,%.6f,%ld,%.3f,%d,%d,%d,%.3f,%s\n",
+  std::snprintf(line, sizeof line, "%llu,%llu,%d,%.6f,%.6f,%.6f,%.6f,%.6f,%ld,%.3f,%d,%d,%d,%.3f,%d,%d,%s\n",
                 static_cast<unsigned long long>(r.index), static_cast<unsigned long long>(r.seed), r.success ? 1 : 0,
                 r.final_error_m, r.estimate_error_m, r.path_length_m, r.path_ratio(), r.reach_ratio(), r.packets,
-                r.time_s, r.iterations, r.holds, r.arrived ? 1 : 0, r.uncertainty_m, r.termination.c_str());
+                r.time_s, r.iterations, r.holds, r.arrived ? 1 : 0, r.uncertainty_m, r.rejected_peaks, r.ascent_reaches ? 1 : 0,
+                r.termination.c_str());
   out << line << std::flush;  // results are written as they go
 }
 

@@ -63,6 +63,9 @@ seek::EpisodeOptions make_options(const Scenario& s, const radio::Channel& chann
   o.continuous.weave_period_m = c.weave_period_m;
   o.continuous.max_turn_rate_radps = c.max_turn_rate_radps;
   o.continuous.arrival_radius_m = c.arrival_radius_m;
+  // The peak check tests for a node's sharp RSSI peak; bridge's optimum is a point on a ridge.
+  o.continuous.min_prominence_db = s.objective.kind == ObjectiveSpec::Kind::kSeek ? c.min_prominence_db : 0.0;
+  o.continuous.escape_m = c.escape_m;
   o.continuous.decorrelation_m = channel.wavelength_m() / 2.0;
   o.continuous.packet_rate_hz = s.measurement.packet_rate_hz;
   o.continuous.time_budget_s = s.taxis.time_budget_s;
@@ -150,6 +153,12 @@ EpisodeResult run_scenario_episode(const Scenario& s, std::uint64_t master_seed,
   r.termination = summary.termination;
   r.arrived = summary.arrived;
   r.uncertainty_m = summary.uncertainty_m;
+  r.rejected_peaks = summary.rejected_peaks;
+  const Vec3 start = to_vec3(from_vec3(s.robot.start, s.world.dimensions));
+  r.ascent_reaches = (seek::large_scale_ascent_end(objective, channel, start, s.world.bounds_min, s.world.bounds_max,
+                                                   s.world.dimensions, optimum, s.success_radius_m) -
+                      optimum)
+                         .norm() <= s.success_radius_m;
   return r;
 }
 
@@ -158,6 +167,8 @@ void MonteCarloSummary::add(const EpisodeResult& r) {
   successes += r.success ? 1 : 0;
   arrivals += r.arrived ? 1 : 0;
   false_arrivals += (r.arrived && r.estimate_error_m > r.success_radius_m) ? 1 : 0;
+  estimates_within_half += r.estimate_error_m <= 0.5 * r.success_radius_m ? 1 : 0;
+  ascent_reaches += r.ascent_reaches ? 1 : 0;
   final_error_m.add(r.final_error_m);
   estimate_error_m.add(r.estimate_error_m);
   path_length_m.add(r.path_length_m);

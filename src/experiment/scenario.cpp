@@ -261,6 +261,10 @@ void read_taxis(const MapReader& top, Scenario& s) {
     c.check("max_turn_rate_radps", cs.max_turn_rate_radps > 0.0, "must be > 0 rad/s");
     cs.arrival_radius_m = c.number("arrival_radius_m", cs.arrival_radius_m);
     c.check("arrival_radius_m", cs.arrival_radius_m > 0.0, "must be > 0 m");
+    cs.min_prominence_db = c.number("min_prominence_db", cs.min_prominence_db);
+    c.check("min_prominence_db", cs.min_prominence_db >= 0.0, "must be >= 0 dB (0 = no peak check)");
+    cs.escape_m = c.number("escape_m", cs.escape_m);
+    c.check("escape_m", cs.escape_m > 0.0, "must be > 0 m");
     c.finish();
   }
   t.finish();

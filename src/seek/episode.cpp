@@ -229,6 +229,7 @@ EpisodeSummary run_episode(const Objective& objective, const EpisodeOptions& opt
     out.termination = r.arrived ? "arrived" : "budget";
     out.arrived = r.arrived;
     out.uncertainty_m = r.uncertainty_m;
+    out.rejected_peaks = r.rejected_peaks;
     return out;
   }
   if (options.algorithm == Algorithm::kChemotaxis)

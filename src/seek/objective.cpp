@@ -54,4 +54,31 @@ Vec3 large_scale_optimum(const Objective& objective, const radio::Channel& chann
   return best;
 }
 
+Vec3 large_scale_ascent_end(const Objective& objective, const radio::Channel& channel, const Vec3& start,
+                            const Vec3& lo, const Vec3& hi, int dims, const Vec3& target, double stop_within_m,
+                            double step_m, double max_path_m) {
+  const double ascend = sense(objective) == optim::Sense::kMaximize ? 1.0 : -1.0;
+  auto f = [&](const Vec3& x) { return ascend * large_scale_value(objective, channel, x); };
+  const double h = 0.5 * step_m;
+  Vec3 x = start, best_x = start;
+  double best = f(x);
+  int since_best = 0;
+  for (double path = 0.0; path < max_path_m && since_best < 40; path += step_m) {
+    if ((x - target).norm() <= stop_within_m) return x;
+    Vec3 g = Vec3::Zero();
+    for (int i = 0; i < dims; ++i) {
+      Vec3 e = Vec3::Zero();
+      e[i] = h;
+      g[i] = (f(x + e) - f(x - e)) / (2.0 * h);
+    }
+    if (!(g.norm() > 1e-9)) break;  // flat: no gradient to follow
+    x += step_m * g / g.norm();
+    for (int i = 0; i < dims; ++i) x[i] = std::clamp(x[i], lo[i], hi[i]);
+    const double v = f(x);
+    if (v > best) best = v, best_x = x, since_best = 0;
+    else ++since_best;
+  }
+  return best_x;
+}
+
 }  // namespace rftaxis::seek

@@ -1,5 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
+
+#include "rftaxis/core/units.hpp"
 #include "rftaxis/seek/objective.hpp"
 
 namespace rftaxis::seek {
@@ -32,6 +35,48 @@ TEST(Objective, BridgeObservationsPairNearestPackets) {
   EXPECT_DOUBLE_EQ(out[0].value, combine(bridge, -60, -70));
   EXPECT_DOUBLE_EQ(out[1].value, combine(bridge, -80, -50));
   EXPECT_NEAR(out[1].offset[0], 0.51, 1e-12);
+}
+
+// Where a perfect local taxis ends. Without shadowing a node's field rises monotonically toward it
+// (a wall is a step the ascent crosses): the ascent ends at the edge of the flat top d <= d0.
+TEST(LargeScaleAscent, WithoutShadowingReachesTheNodeThroughAWall) {
+  radio::ChannelSpec spec;
+  spec.path_loss = radio::LogDistancePathLoss{3.0, 1.0, 40.0};
+  spec.walls = {{Vec2(10, 0), Vec2(10, 20), 8.0}};
+  spec.nodes = {{"a", Vec3(16, 12, 0), 20.0}};
+  const auto ch = radio::Channel::realize(spec, 1);
+  const double step = 0.05;
+  const Vec3 end = large_scale_ascent_end(SeekObjective{0}, ch, Vec3(3, 4, 0), Vec3(0, 0, 0), Vec3(20, 20, 0), 2,
+                                          Vec3(16, 12, 0), 0.0, step);
+  EXPECT_LE((end - Vec3(16, 12, 0)).norm(), 1.0 + 2 * step);  // d0 plus the last step's overshoot
+}
+
+// With strong shadowing some starts are trapped; every end point is then a local peak: nothing
+// within 0.5 m is higher by more than the curvature over one step could explain (0.05 dB).
+TEST(LargeScaleAscent, EndsAtTheNodeOrAtALocalPeak) {
+  radio::ChannelSpec spec;
+  spec.path_loss = radio::LogDistancePathLoss{3.0, 1.0, 40.0};
+  spec.shadowing = radio::ShadowingSpec{6.0, 5.0, 256, 5.0};
+  spec.nodes = {{"a", Vec3(20, 10, 0), 20.0}};
+  const auto ch = radio::Channel::realize(spec, 3);
+  const Vec3 node(20, 10, 0), lo(0, 0, 0), hi(40, 20, 0);
+  int trapped = 0;
+  for (int i = 0; i < 20; ++i) {
+    const Vec3 start(1.0 + 2.0 * i, i % 2 ? 3.0 : 17.0, 0.0);
+    const Vec3 end = large_scale_ascent_end(SeekObjective{0}, ch, start, lo, hi, 2, node, 1.0);
+    if ((end - node).norm() <= 1.0) continue;
+    ++trapped;
+    const double top = ch.mean_dbm(0, end);
+    for (double r : {0.25, 0.5})
+      for (int k = 0; k < 16; ++k) {
+        const double a = 2 * kPi * k / 16;
+        const Vec3 x = end + r * Vec3(std::cos(a), std::sin(a), 0);
+        if (x.x() < lo.x() || x.x() > hi.x() || x.y() < lo.y() || x.y() > hi.y()) continue;
+        EXPECT_LE(ch.mean_dbm(0, x), top + 0.05) << "start " << start.transpose() << " end " << end.transpose();
+      }
+  }
+  EXPECT_GT(trapped, 0);  // sigma = 6 dB over 20 starts: the test would be vacuous otherwise
+  EXPECT_LT(trapped, 20);
 }
 
 }  // namespace

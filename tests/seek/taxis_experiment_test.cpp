@@ -112,6 +112,31 @@ TEST(TaxisExperiment, ContinuousReachesSoonerThanFdsa) {
       << "continuous " << continuous.success_rate() << ", fdsa/linear_fit " << fdsa.success_rate();
 }
 
+// Issue 6, the peak check: in the office (walls, shadowing sigma 2 dB) some worlds have a local
+// peak that traps even a perfect, noise-free steepest ascent from the start (the local-ascent
+// ceiling). A node is a sharp peak, a shadowing bump is not: rejecting flat peaks and escaping lets
+// continuous taxis beat that ceiling, and beat itself without the check, with far fewer false
+// arrivals. Differences against 3 binomial s.e. (the ceiling is a rate over the same worlds).
+TEST(TaxisExperiment, ContinuousPeakCheckEscapesLocalPeaks) {
+  auto office = [](const std::string& prominence) {
+    return load_scenario(std::filesystem::path(RFTAXIS_SOURCE_DIR) / "examples/office.yaml",
+                         {{"taxis.algorithm", "continuous"}, {"taxis.continuous.min_prominence_db", prominence}});
+  };
+  const auto checked = run(office("6"), 100), unchecked = run(office("0"), 100);
+  const double n = 100, p = checked.success_rate(), ceiling = checked.fraction(checked.ascent_reaches);
+  EXPECT_EQ(checked.ascent_reaches, unchecked.ascent_reaches);  // same worlds
+  EXPECT_GT(p - ceiling, 3 * std::sqrt(p * (1 - p) / n + ceiling * (1 - ceiling) / n))
+      << "success " << p << ", local-ascent ceiling " << ceiling;
+  EXPECT_GT(p - unchecked.success_rate(), 3 * se_difference(checked, unchecked));
+  auto false_rate = [](const MonteCarloSummary& m) {
+    return static_cast<double>(m.false_arrivals) / static_cast<double>(std::max<std::uint64_t>(m.arrivals, 1));
+  };
+  const double f1 = false_rate(checked), f0 = false_rate(unchecked);
+  EXPECT_GT(f0 - f1, 3 * std::sqrt(f1 * (1 - f1) / static_cast<double>(checked.arrivals) +
+                                   f0 * (1 - f0) / static_cast<double>(unchecked.arrivals)))
+      << "false arrivals " << f1 << " with the check, " << f0 << " without";
+}
+
 TEST(Quantiles, ExactMedianAndInfinity) {
   Quantiles q;
   for (double v : {3.0, 1.0, 2.0, std::numeric_limits<double>::infinity()}) q.add(v);

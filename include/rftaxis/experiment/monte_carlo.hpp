@@ -31,6 +31,10 @@ struct EpisodeResult {
   int iterations = 0, holds = 0;
   bool arrived = false;          ///< continuous: the robot declared arrival
   double uncertainty_m = 0.0;    ///< continuous: its uncertainty radius
+  int rejected_peaks = 0;        ///< continuous: peaks its check rejected (escapes)
+  /// Noise-free steepest ascent of the large-scale field from the start reaches the optimum (the
+  /// world has no local peak trapping a perfect local taxis): seek::large_scale_ascent_end.
+  bool ascent_reaches = false;
   std::string termination;
   double path_ratio() const { return straight_m > 0 ? path_length_m / straight_m : 0.0; }
   double reach_ratio() const { return straight_m > 0 ? reach_path_m / straight_m : 0.0; }
@@ -74,6 +78,9 @@ EpisodeResult run_scenario_episode(const Scenario& scenario, std::uint64_t maste
 struct MonteCarloSummary {
   std::uint64_t runs = 0, successes = 0;
   std::uint64_t arrivals = 0, false_arrivals = 0;  ///< declared arrivals; those with estimate error > radius
+  std::uint64_t estimates_within_half = 0;  ///< reported estimate within half the success radius
+  std::uint64_t ascent_reaches = 0;         ///< worlds where a perfect local ascent reaches the optimum
+  double fraction(std::uint64_t n) const { return runs ? static_cast<double>(n) / static_cast<double>(runs) : 0.0; }
   Quantiles final_error_m, estimate_error_m, path_length_m, path_ratio, reach_ratio, packets, time_s;
   double success_rate() const { return runs ? static_cast<double>(successes) / static_cast<double>(runs) : 0.0; }
   void add(const EpisodeResult& r);

@@ -51,6 +51,9 @@ struct ContinuousSpec {
   double weave_period_m = 1.5;
   double max_turn_rate_radps = 1.0;
   double arrival_radius_m = 0.5;
+  /// Peak check (seek only): a node's RSSI drops this much from its orbit to 2-4 m around it.
+  double min_prominence_db = 6.0;
+  double escape_m = 8.0;  ///< straight leg after a rejected peak
 };
 
 struct TaxisSpec {

@@ -7,7 +7,18 @@
 // (k+1)^-alpha_c shrinks speed, weave and window, so it spirals in; once its turning circle is
 // smaller than the arrival radius it declares arrival, orbits on for estimate_path_m, reports the
 // centroid of that orbit as the estimate with its RMS radius as uncertainty, and drives there.
+// Peak check (seek): a radio node is a sharp peak of its own RSSI (the log-distance law drops
+// 10 gamma log10(3) ~ 14 dB from 1 m to 3 m at gamma = 3), a shadowing bump is not. Before it accepts
+// an orbit the robot compares the mean level it heard near the orbit centroid with the highest of
+// the mean levels it heard in six sectors of a ring around it (from its own recent path; it drives
+// the ring when fewer than four sectors were heard; the highest sector, so that a wall's shadow
+// edge, low on one side only, does not pass). Below `min_prominence_db` the peak is rejected: the robot drives a straight leg
+// toward the least-visited direction and seeks again (a restart beyond the trap's basin).
+#include <optional>
+#include <span>
+
 #include "rftaxis/core/rng.hpp"
+#include "rftaxis/optim/plane_fit.hpp"
 #include "rftaxis/robot/interfaces.hpp"
 #include "rftaxis/seek/objective.hpp"
 
@@ -29,6 +40,11 @@ struct ContinuousOptions {
   double estimate_path_m = 10.0;     ///< path orbited after arrival whose centroid is the estimate
   double decorrelation_m = 0.0625;   ///< fading decorrelation length (lambda/2): effective sample size
   int min_passes = 3;                ///< passes over the optimum before arrival may be declared
+  double min_prominence_db = 0.0;    ///< peak check: inner minus ring level must reach this (0 = off)
+  double prominence_radius_m = 4.0;  ///< R: inner disc R/3, ring [2R/3, 4R/3] around the orbit centroid
+  int min_ring_packets = 40;         ///< per sector of the ring; fewer than 4 of 6 sectors heard: drive the ring
+  double history_m = 80.0;           ///< path of samples remembered for the check and the escape
+  double escape_m = 8.0;             ///< straight leg driven after a rejected peak
   double max_path_m = 400.0;         ///< give up after this much path
   double time_budget_s = 0.0;        ///< 0 = none
   void validate() const;
@@ -38,11 +54,21 @@ struct ContinuousResult {
   bool arrived = false;
   VecN estimate;             ///< odometry frame
   double uncertainty_m = 0;  ///< RMS distance of the recent path from the estimate
-  int passes = 0;            ///< k: times it passed the optimum
+  int passes = 0;            ///< k: times it passed the optimum (since the last restart)
+  int rejected_peaks = 0;    ///< orbits the peak check rejected (each followed by an escape leg)
+  double prominence_db = 0;  ///< of the reported peak (NaN when the check is off or had no ring)
   long packets_used = 0;
   double time_s = 0.0;
   double path_m = 0.0;       ///< odometry path length
 };
+
+/// The peak check: the mean of the (ascend-signed) values within R/3 of `centre` minus the highest
+/// of the means of six azimuth sectors (x-y plane) of the ring 2R/3 <= r <= 4R/3. nullopt when the
+/// disc or fewer than four sectors hold `min_sector` samples. For a node at the centre whose level
+/// falls monotonically with distance the result is at least the drop from R/3 to 2R/3 (9 dB for
+/// gamma = 3); a wall's shadow edge through the centre gives about 0 (the high side's sector).
+std::optional<double> peak_prominence_db(std::span<const optim::PlaneSample> samples, const VecN& centre,
+                                         double radius_m, int min_sector, double ascend = 1.0);
 
 /// `on_position(odometry)` is called after every control step (for traces).
 ContinuousResult run_continuous(const Objective& objective, const ContinuousOptions& options, robot::Drive& drive,

@@ -56,6 +56,7 @@ struct EpisodeSummary {
   optim::GainSchedule gains_used;
   bool arrived = false;       ///< continuous: declared arrival
   double uncertainty_m = 0;   ///< continuous: radius of the estimate
+  int rejected_peaks = 0;     ///< continuous: peaks its check rejected
 };
 
 /// Hooks for traces and scoring; all optional.

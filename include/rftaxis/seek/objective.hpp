@@ -49,6 +49,16 @@ double large_scale_value(const Objective& objective, const radio::Channel& chann
 Vec3 large_scale_optimum(const Objective& objective, const radio::Channel& channel, const Vec3& bounds_min,
                          const Vec3& bounds_max, int dims, double resolution_m = 0.1);
 
+/// Where a perfect local taxis ends: steepest ascent (descent for bridge) of the large-scale field
+/// (no fading, no noise) from `start` in steps of `step_m` along the central-difference gradient,
+/// clamped to the bounds, until it stalls at a peak (no gain in 40 steps), the gradient vanishes
+/// (a flat top), it comes within `stop_within_m` of `target`, or it travels `max_path_m`. A start
+/// from which this does not reach the optimum lies in the basin of a local peak (shadowing): no
+/// gradient method gets out of it without exploring. (Walls never trap: a robot crosses them.)
+Vec3 large_scale_ascent_end(const Objective& objective, const radio::Channel& channel, const Vec3& start,
+                            const Vec3& bounds_min, const Vec3& bounds_max, int dims, const Vec3& target,
+                            double stop_within_m, double step_m = 0.05, double max_path_m = 300.0);
+
 // ---- implementation of the template ----
 template <class OffsetAt>
 void append_observations(const Objective& objective, std::span<const robot::RssiReading> readings, int leg,
