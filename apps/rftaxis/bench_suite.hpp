@@ -35,6 +35,8 @@ struct QualityRow {
   std::string note;
   double success_rate = 0, final_error_median_m = 0, final_error_p90_m = 0, estimate_error_median_m = 0,
          path_ratio_median = 0, reach_ratio_median = 0, packets_median = 0, time_median_s = 0;
+  double half_radius_rate = 0;      ///< reported estimate within half the success radius
+  double local_ascent_ceiling = 0;  ///< worlds where noise-free steepest ascent reaches the optimum
   double wall_s = 0;  ///< how long the row took to compute
 };
 

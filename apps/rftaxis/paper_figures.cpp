@@ -265,7 +265,7 @@ namespace rftaxis::cli {
 std::vector<Figure> continuous_tradeoff_figures(const FigureOptions& o) {
   // Continuous taxis in the multipath room (tests/data/scenarios/multipath_room.yaml, seed 5):
   // success and reach ratio against the window length W, for three weave amplitudes A.
-  const std::vector<double> windows = o.quick ? std::vector<double>{1.5, 3.0} : std::vector<double>{1.0, 2.0, 3.0, 5.0};
+  const std::vector<double> windows = o.quick ? std::vector<double>{1.5, 6.0} : std::vector<double>{1.5, 3.0, 6.0, 10.0};
   const std::vector<double> amplitudes = {0.15, 0.3, 0.5};
   const std::uint64_t runs = o.quick ? 6 : 40;
   const char* colors[] = {"#1f77b4", "#d62728", "#2ca02c"};

@@ -116,11 +116,15 @@ TEST(TaxisExperiment, ContinuousReachesSoonerThanFdsa) {
 // peak that traps even a perfect, noise-free steepest ascent from the start (the local-ascent
 // ceiling). A node is a sharp peak, a shadowing bump is not: rejecting flat peaks and escaping lets
 // continuous taxis beat that ceiling, and beat itself without the check, with far fewer false
-// arrivals. Differences against 3 binomial s.e. (the ceiling is a rate over the same worlds).
+// arrivals. Differences against 3 binomial s.e. (the ceiling is a rate over the same worlds). A 3 m
+// window (not the default 6 m) climbs the shadowing bumps more readily, which is where the check
+// matters most: with 6 m windows fewer false peaks are declared in the first place.
 TEST(TaxisExperiment, ContinuousPeakCheckEscapesLocalPeaks) {
   auto office = [](const std::string& prominence) {
     return load_scenario(std::filesystem::path(RFTAXIS_SOURCE_DIR) / "examples/office.yaml",
-                         {{"taxis.algorithm", "continuous"}, {"taxis.continuous.min_prominence_db", prominence}});
+                         {{"taxis.algorithm", "continuous"},
+                          {"taxis.continuous.window_m", "3"},
+                          {"taxis.continuous.min_prominence_db", prominence}});
   };
   const auto checked = run(office("6"), 100), unchecked = run(office("0"), 100);
   const double n = 100, p = checked.success_rate(), ceiling = checked.fraction(checked.ascent_reaches);

@@ -46,7 +46,7 @@ struct ChemotaxisSpec {
 };
 
 struct ContinuousSpec {
-  double window_m = 3.0;       ///< Sliding window of path length used for the plane fit.
+  double window_m = 6.0;       ///< Sliding window of path length used for the plane fit.
   double weave_amplitude_m = 0.3;
   double weave_period_m = 1.5;
   double max_turn_rate_radps = 1.0;
