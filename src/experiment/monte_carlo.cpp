@@ -6,6 +6,7 @@
 #include <map>
 #include <mutex>
 #include <thread>
+#include <variant>
 
 #include "rftaxis/core/error.hpp"
 #include "rftaxis/robot/simulated_robot.hpp"
@@ -66,6 +67,14 @@ seek::EpisodeOptions make_options(const Scenario& s, const radio::Channel& chann
   // The peak check tests for a node's sharp RSSI peak; bridge's optimum is a point on a ridge.
   o.continuous.min_prominence_db = s.objective.kind == ObjectiveSpec::Kind::kSeek ? c.min_prominence_db : 0.0;
   o.continuous.escape_m = c.escape_m;
+  o.continuous.fit_peak = s.objective.kind == ObjectiveSpec::Kind::kSeek && c.fit_peak;
+  // The law the peak fit assumes: the scenario's d0 (Friis has none: its far field from 3 lambda).
+  o.continuous.reference_distance_m = std::visit(
+      [&](const auto& m) {
+        if constexpr (requires { m.reference_distance_m; }) return m.reference_distance_m;
+        else return 3.0 * channel.wavelength_m();
+      },
+      s.channel.path_loss);
   o.continuous.decorrelation_m = channel.wavelength_m() / 2.0;
   o.continuous.packet_rate_hz = s.measurement.packet_rate_hz;
   o.continuous.time_budget_s = s.taxis.time_budget_s;

@@ -264,6 +264,7 @@ void read_taxis(const MapReader& top, Scenario& s) {
     cs.min_prominence_db = c.number("min_prominence_db", cs.min_prominence_db);
     c.check("min_prominence_db", cs.min_prominence_db >= 0.0, "must be >= 0 dB (0 = no peak check)");
     cs.escape_m = c.number("escape_m", cs.escape_m);
+    cs.fit_peak = c.boolean("fit_peak", cs.fit_peak);
     c.check("escape_m", cs.escape_m > 0.0, "must be > 0 m");
     c.finish();
   }

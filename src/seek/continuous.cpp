@@ -149,6 +149,7 @@ ContinuousResult run_continuous(const Objective& objective, const ContinuousOpti
   const int p = drive.dimensions();
   const double ascend = sense(objective) == optim::Sense::kMaximize ? 1.0 : -1.0;
   const bool check_peaks = o.min_prominence_db > 0.0;
+  const bool remember = check_peaks || o.fit_peak;  // keep the last history_m of samples
   VecN heading = random_unit(p, rng);
   std::deque<WindowSample> window, history;
   std::vector<robot::RssiReading> readings;
@@ -178,11 +179,26 @@ ContinuousResult run_continuous(const Objective& objective, const ContinuousOpti
     recent.clear();
   };
   // The orbit centred on `centre` is done (or its ring was driven): accept or reject the peak.
-  auto judge = [&](const VecN& centre) {
-    if (!check_peaks) return accepted = true;
+  auto heard_samples = [&] {
     std::vector<optim::PlaneSample> heard;
     heard.reserve(history.size());
     for (const auto& h : history) heard.push_back(h.sample);
+    return heard;
+  };
+  // Accept the peak at `candidate`: the estimate is the fitted node position where the fit holds.
+  auto accept = [&] {
+    if (o.fit_peak) {
+      PeakFitOptions fo;
+      fo.reference_distance_m = o.reference_distance_m;
+      fo.radius_m = 4.0 * o.prominence_radius_m / 3.0;
+      const auto heard = heard_samples();
+      if (const auto fit = fit_log_distance_peak(heard, candidate, fo)) candidate = fit->position;
+    }
+    return accepted = true;
+  };
+  auto judge = [&](const VecN& centre) {
+    if (!check_peaks) return accept();
+    const auto heard = heard_samples();
     const auto prom = peak_prominence_db(heard, centre, o.prominence_radius_m, o.min_ring_packets, ascend);
     if (!prom && !verifying) {  // too little heard around it: drive the ring, then judge again
       candidate = centre;
@@ -204,7 +220,8 @@ ContinuousResult run_continuous(const Objective& objective, const ContinuousOpti
     const double value = prom.value_or(-std::numeric_limits<double>::infinity());
     if (value >= o.min_prominence_db) {
       out.prominence_db = value;
-      return accepted = true;
+      candidate = centre;
+      return accept();
     }
     rejected.push_back({centre, prom ? value : std::numeric_limits<double>::quiet_NaN()});
     ++out.rejected_peaks;
@@ -251,7 +268,7 @@ ContinuousResult run_continuous(const Objective& objective, const ContinuousOpti
     append_observations(objective, readings, 0, 1.0 / o.packet_rate_hz,
                         [&](double t) { return Eigen::VectorXd(drive.odometry_at(t)); }, obs);
     for (auto& ob : obs) {
-      if (check_peaks) history.push_back({path, {ob.offset, ob.value}});
+      if (remember) history.push_back({path, {ob.offset, ob.value}});
       window.push_back({path, {std::move(ob.offset), ob.value}});
     }
     out.packets_used += static_cast<long>(obs.size());

@@ -47,13 +47,15 @@ struct ChemotaxisSpec {
 
 struct ContinuousSpec {
   double window_m = 6.0;       ///< Sliding window of path length used for the plane fit.
-  double weave_amplitude_m = 0.3;
-  double weave_period_m = 1.5;
+  double weave_amplitude_m = 0.2;  ///< lateral excitation (docs/continuous.md, "The weave")
+  double weave_period_m = 6.0;
   double max_turn_rate_radps = 1.0;
   double arrival_radius_m = 0.5;
   /// Peak check (seek only): a node's RSSI drops this much from its orbit to 2-4 m around it.
   double min_prominence_db = 6.0;
   double escape_m = 8.0;  ///< straight leg after a rejected peak
+  /// seek: the estimate is the log-distance fit around the accepted peak (false: the orbit's centroid)
+  bool fit_peak = true;
 };
 
 struct TaxisSpec {

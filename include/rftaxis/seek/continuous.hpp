@@ -21,6 +21,7 @@
 #include "rftaxis/optim/plane_fit.hpp"
 #include "rftaxis/robot/interfaces.hpp"
 #include "rftaxis/seek/objective.hpp"
+#include "rftaxis/seek/peak_fit.hpp"
 
 namespace rftaxis::seek {
 
@@ -45,6 +46,10 @@ struct ContinuousOptions {
   int min_ring_packets = 40;         ///< per sector of the ring; fewer than 4 of 6 sectors heard: drive the ring
   double history_m = 80.0;           ///< path of samples remembered for the check and the escape
   double escape_m = 8.0;             ///< straight leg driven after a rejected peak
+  /// Seek: report the node position fitted by the log-distance law to the samples heard around
+  /// the accepted peak (seek::fit_log_distance_peak) instead of the orbit's centroid.
+  bool fit_peak = false;
+  double reference_distance_m = 1.0;  ///< d0 of the fitted law (the robot's radio model)
   double max_path_m = 400.0;         ///< give up after this much path
   double time_budget_s = 0.0;        ///< 0 = none
   void validate() const;

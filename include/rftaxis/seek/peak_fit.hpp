@@ -1,0 +1,44 @@
+#pragma once
+// Where exactly is the node? (issue 6, docs/continuous.md "The estimate"). Once the robot has
+// orbited a peak it has heard hundreds of packets within a few metres of it. Their centroid is a
+// poor estimate: inside the reference distance d0 the log-distance law is flat, and the tilt of
+// the shadowing pushes the orbit to the up-slope edge of that flat top. This fits the law itself,
+// with the tilt as a nuisance term, to every sample within `radius_m` of the orbit centre:
+//   y_j = c - 10 n log10(max(|x_j - q|, d0) / d0) + b . (x_j - x0) + e_j
+// (level c, exponent n, tilt b: linear given the node position q; q by a coarse-to-fine search of
+// the ball of `search_radius_m` around x0, the whole fit repeated with Huber weights, k = 1.345 on
+// 1.4826 MAD, so the deep nulls of multipath fading do not pull it). A shift of q changes the
+// model on a ring of radius r by a first harmonic of amplitude ~ 10 n / (ln 10 r), a tilt by one
+// of amplitude |b| r: samples spread over 0.5..5 m tell them apart.
+#include <optional>
+#include <span>
+
+#include "rftaxis/core/vec.hpp"
+#include "rftaxis/optim/plane_fit.hpp"
+
+namespace rftaxis::seek {
+
+struct PeakFitOptions {
+  double reference_distance_m = 1.0;  ///< d0 of the model: the law is flat inside it
+  double radius_m = 5.0;              ///< samples farther than this from x0 are not used
+  double search_radius_m = 1.5;       ///< q is sought within this of x0
+  int robust_iterations = 3;          ///< Huber reweighting passes after the plain LS one
+  double huber_k = 1.345;
+  int max_samples = 1500;             ///< more are thinned evenly (the fading decorrelates anyway)
+};
+
+struct PeakFit {
+  VecN position;            ///< q, in the samples' frame
+  double level_db = 0.0;    ///< c: the model's level inside d0
+  double exponent = 0.0;    ///< n
+  VecN tilt_db_per_m;       ///< b
+  double residual_scale_db = 0.0;  ///< robust sigma of the residuals
+  int samples = 0;
+};
+
+/// nullopt when fewer than 20 samples lie within `radius_m`, the fitted exponent is not positive
+/// (no peak), or the best q lies on the edge of the search ball (the peak is elsewhere).
+std::optional<PeakFit> fit_log_distance_peak(std::span<const optim::PlaneSample> samples, const VecN& x0,
+                                             const PeakFitOptions& options = {});
+
+}  // namespace rftaxis::seek

@@ -1,0 +1,168 @@
+#include "rftaxis/seek/peak_fit.hpp"
+
+#include <Eigen/Cholesky>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <vector>
+
+#include "rftaxis/core/error.hpp"
+
+namespace rftaxis::seek {
+
+namespace {
+
+struct Sample {
+  VecN offset;  // x_j - x0
+  double value;
+};
+
+struct Trial {
+  double cost = std::numeric_limits<double>::infinity();
+  Eigen::VectorXd beta;  // c, n, b...
+};
+
+// The normal equations of (c, n, b) for fixed weights: every entry but those of the log-distance
+// column L_j = -10 log10(max(|x_j - q|, d0) / d0) is independent of q, so they are summed once.
+struct Normal {
+  Eigen::MatrixXd fixed;  // sum w z z' and, in its last column, sum w z y, z = (1, x - x0)
+  double yy = 0.0;        // sum w y^2
+};
+
+Normal fixed_part(const std::vector<Sample>& s, const std::vector<double>& w) {
+  const int p = static_cast<int>(s.front().offset.size());
+  Normal n;
+  n.fixed = Eigen::MatrixXd::Zero(p + 1, p + 2);
+  Eigen::VectorXd z(p + 1);
+  for (std::size_t j = 0; j < s.size(); ++j) {
+    z[0] = 1.0;
+    z.tail(p) = s[j].offset;
+    n.fixed.leftCols(p + 1) += w[j] * z * z.transpose();
+    n.fixed.col(p + 1) += w[j] * s[j].value * z;
+    n.yy += w[j] * s[j].value * s[j].value;
+  }
+  return n;
+}
+
+// Weighted LS for beta = (c, n, b) with q fixed; cost = sum w r^2.
+Trial solve_at(const std::vector<Sample>& s, const std::vector<double>& w, const Normal& fixed, const VecN& q,
+               double d0) {
+  const int p = static_cast<int>(q.size());
+  const int m = 2 + p;
+  double ll = 0.0, ly = 0.0;
+  Eigen::VectorXd lz = Eigen::VectorXd::Zero(p + 1);
+  for (std::size_t j = 0; j < s.size(); ++j) {
+    double r2 = 0.0;
+    for (int i = 0; i < p; ++i) r2 += (s[j].offset[i] - q[i]) * (s[j].offset[i] - q[i]);
+    const double l = r2 > d0 * d0 ? -5.0 * std::log10(r2 / (d0 * d0)) : 0.0;
+    const double wl = w[j] * l;
+    ll += wl * l;
+    ly += wl * s[j].value;
+    lz[0] += wl;
+    for (int i = 0; i < p; ++i) lz[1 + i] += wl * s[j].offset[i];
+  }
+  // Order (c, n, b): rows/cols 0 and 2.. from `fixed`, 1 the log column.
+  Eigen::MatrixXd ata(m, m);
+  Eigen::VectorXd aty(m);
+  ata(0, 0) = fixed.fixed(0, 0);
+  ata(0, 1) = ata(1, 0) = lz[0];
+  ata(1, 1) = ll;
+  aty[0] = fixed.fixed(0, p + 1);
+  aty[1] = ly;
+  for (int i = 0; i < p; ++i) {
+    ata(0, 2 + i) = ata(2 + i, 0) = fixed.fixed(0, 1 + i);
+    ata(1, 2 + i) = ata(2 + i, 1) = lz[1 + i];
+    for (int k = 0; k < p; ++k) ata(2 + i, 2 + k) = fixed.fixed(1 + i, 1 + k);
+    aty[2 + i] = fixed.fixed(1 + i, p + 1);
+  }
+  const Eigen::LDLT<Eigen::MatrixXd> ldlt(ata);
+  Trial t;
+  if (ldlt.info() != Eigen::Success || !ldlt.isPositive()) return t;
+  t.beta = ldlt.solve(aty);
+  if (!t.beta.allFinite()) return t;
+  t.cost = std::max(0.0, fixed.yy - t.beta.dot(aty));  // sum w r^2 at the LS solution
+  return t;
+}
+
+double residual(const Sample& s, const VecN& q, const Eigen::VectorXd& beta, double d0) {
+  const int p = static_cast<int>(q.size());
+  double model = beta[0] - beta[1] * 10.0 * std::log10(std::max((s.offset - q).norm(), d0) / d0);
+  for (int i = 0; i < p; ++i) model += beta[2 + i] * s.offset[i];
+  return s.value - model;
+}
+
+// Best q on the grid {centre + step * i}, |i_k| <= half, |q| <= limit.
+VecN search(const std::vector<Sample>& s, const std::vector<double>& w, const Normal& fixed, const VecN& centre,
+            double step, int half, double limit, double d0, Trial& best) {
+  const int p = static_cast<int>(centre.size());
+  VecN best_q = centre;
+  std::vector<int> idx(p, -half);
+  for (;;) {
+    VecN q = centre;
+    for (int i = 0; i < p; ++i) q[i] += step * idx[i];
+    if (q.norm() <= limit + 1e-12) {
+      const Trial t = solve_at(s, w, fixed, q, d0);
+      if (t.cost < best.cost) best = t, best_q = q;
+    }
+    int i = 0;
+    while (i < p && ++idx[i] > half) idx[i++] = -half;
+    if (i == p) break;
+  }
+  return best_q;
+}
+
+}  // namespace
+
+std::optional<PeakFit> fit_log_distance_peak(std::span<const optim::PlaneSample> samples, const VecN& x0,
+                                             const PeakFitOptions& o) {
+  if (!(o.reference_distance_m > 0.0 && o.radius_m > 0.0 && o.search_radius_m > 0.0 && o.max_samples > 0))
+    throw Error("fit_log_distance_peak: reference distance, radii and sample cap must be > 0");
+  const int p = static_cast<int>(x0.size());
+  std::vector<Sample> near;
+  for (const auto& h : samples) {
+    VecN d = h.position - x0;
+    if (d.norm() <= o.radius_m && std::isfinite(h.value)) near.push_back({std::move(d), h.value});
+  }
+  if (near.size() < 20) return std::nullopt;
+  if (static_cast<int>(near.size()) > o.max_samples) {  // thin evenly, keeping the path order
+    std::vector<Sample> thinned;
+    thinned.reserve(o.max_samples);
+    for (int i = 0; i < o.max_samples; ++i) thinned.push_back(near[i * near.size() / o.max_samples]);
+    near.swap(thinned);
+  }
+  const double d0 = o.reference_distance_m;
+  std::vector<double> w(near.size(), 1.0);
+  VecN q = VecN::Zero(p);
+  Trial best;
+  double scale = 0.0;
+  for (int pass = 0; pass <= o.robust_iterations; ++pass) {
+    // Coarse to fine: 0.25 m over the whole ball, then 5 cm and 1 cm around the best.
+    best = Trial{};
+    const Normal fixed = fixed_part(near, w);
+    const double coarse = 0.25;
+    q = search(near, w, fixed, VecN::Zero(p), coarse, static_cast<int>(std::ceil(o.search_radius_m / coarse)),
+               o.search_radius_m, d0, best);
+    q = search(near, w, fixed, q, 0.05, 5, o.search_radius_m, d0, best);
+    q = search(near, w, fixed, q, 0.01, 5, o.search_radius_m, d0, best);
+    if (!std::isfinite(best.cost)) return std::nullopt;
+    std::vector<double> r(near.size());
+    for (std::size_t j = 0; j < near.size(); ++j) r[j] = std::abs(residual(near[j], q, best.beta, d0));
+    std::vector<double> sorted = r;
+    std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
+    scale = 1.4826 * sorted[sorted.size() / 2];
+    if (!(scale > 0.0)) break;
+    for (std::size_t j = 0; j < near.size(); ++j) w[j] = r[j] <= o.huber_k * scale ? 1.0 : o.huber_k * scale / r[j];
+  }
+  if (!(best.beta[1] > 0.0)) return std::nullopt;
+  if (q.norm() > o.search_radius_m - 0.05) return std::nullopt;  // on the edge: the peak is elsewhere
+  PeakFit f;
+  f.position = x0 + q;
+  f.level_db = best.beta[0];
+  f.exponent = best.beta[1];
+  f.tilt_db_per_m = best.beta.tail(p);
+  f.residual_scale_db = scale;
+  f.samples = static_cast<int>(near.size());
+  return f;
+}
+
+}  // namespace rftaxis::seek
