@@ -37,6 +37,7 @@ struct QualityRow {
          path_ratio_median = 0, reach_ratio_median = 0, packets_median = 0, time_median_s = 0;
   double half_radius_rate = 0;      ///< reported estimate within half the success radius
   double local_ascent_ceiling = 0;  ///< worlds where noise-free steepest ascent reaches the optimum
+  double ascent_reach_ratio_median = 0;  ///< that ascent's reach ratio (inf where trapped)
   double wall_s = 0;  ///< how long the row took to compute
 };
 

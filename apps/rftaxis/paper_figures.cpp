@@ -266,7 +266,7 @@ std::vector<Figure> continuous_tradeoff_figures(const FigureOptions& o) {
   // Continuous taxis in the multipath room (tests/data/scenarios/multipath_room.yaml, seed 5):
   // success and reach ratio against the window length W, for three weave amplitudes A.
   const std::vector<double> windows = o.quick ? std::vector<double>{1.5, 6.0} : std::vector<double>{1.5, 3.0, 6.0, 10.0};
-  const std::vector<double> amplitudes = {0.15, 0.3, 0.5};
+  const std::vector<double> amplitudes = {0.1, 0.2, 0.4};
   const std::uint64_t runs = o.quick ? 6 : 40;
   const char* colors[] = {"#1f77b4", "#d62728", "#2ca02c"};
   plot::XYPlot success{"Continuous taxis, ground robot in the multipath room: success within 1 m (" +
@@ -303,8 +303,9 @@ std::vector<Figure> continuous_tradeoff_figures(const FigureOptions& o) {
     plot::render(*p, o.out / (name + ".png"));
     plot::render(*p, o.out / (name + ".svg"));
   }
-  const std::string where = "tests/data/scenarios/multipath_room.yaml (seed 5: a 14 m room, one node, Rayleigh multipath, "
-                            "ground robot 7.8 m away), taxis.algorithm continuous, weave period 1.5 m. ";
+  const std::string where = fmt("tests/data/scenarios/multipath_room.yaml (seed 5: a 14 m room, one node, Rayleigh "
+                                "multipath, ground robot 7.8 m away), taxis.algorithm continuous, weave period %g m. ",
+                                experiment::ContinuousSpec{}.weave_period_m);
   return {{"fig5a_continuous_success", "Figure 5a - continuous taxis: success against window length and weave",
            where + "Measured: " + table},
           {"fig5b_continuous_reach", "Figure 5b - continuous taxis: reach ratio against window length and weave",
@@ -333,8 +334,9 @@ Figure continuous_vs_fdsa_figure(const FigureOptions& o) {
   render_both(map, o, "fig6_continuous_vs_fdsa");
   return {"fig6_continuous_vs_fdsa", "Figure 6 - continuous taxis beside the paper's FDSA",
           "bench/scenarios/office_ground.yaml (seed 21), episode 0 for both (same world and noise streams). Black: FDSA "
-          "with the linear-fit estimator (sweeps of 2h, 100 iterations); magenta: continuous taxis (weave 0.3 m / 1.5 m, "
-          "window 3 m), which never stops to probe. " +
+          "with the linear-fit estimator (sweeps of 2h, 100 iterations); magenta: continuous taxis " +
+              fmt("(weave %g m / %g m, window %g m), which never stops to probe. ", ct.taxis.continuous.weave_amplitude_m,
+                  ct.taxis.continuous.weave_period_m, ct.taxis.continuous.window_m) +
               fmt("FDSA: final error %.2f m, path %.0f m, %.0f s; continuous: final error %.2f m, ", rlf.final_error_m,
                   rlf.path_length_m, rlf.time_s, rct.final_error_m) +
               fmt("path %.0f m, %.0f s.", rct.path_length_m, rct.time_s)};

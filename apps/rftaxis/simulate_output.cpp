@@ -38,6 +38,7 @@ nlohmann::json summary_json(const experiment::Scenario& s, std::uint64_t seed, c
               {"time_s", med(m.time_s)},
               {"estimate_within_half_radius", m.fraction(m.estimates_within_half)},
               {"local_ascent_ceiling", m.fraction(m.ascent_reaches)},
+              {"ascent_reach_ratio", mp(m.ascent_reach_ratio)},
               {"arrivals", m.arrivals},
               {"false_arrival_rate", m.arrivals ? static_cast<double>(m.false_arrivals) / static_cast<double>(m.arrivals) : 0.0}};
 }
@@ -65,6 +66,8 @@ void print_summary_table(std::ostream& out, const experiment::Scenario& s, std::
   row("path length", m.path_length_m.median(), m.path_length_m.quantile(0.9), "m");
   row("path ratio", m.path_ratio.median(), m.path_ratio.quantile(0.9), "(path / straight line)");
   row("reach ratio", m.reach_ratio.median(), m.reach_ratio.quantile(0.9), "(path to first arrival / straight; inf = never)");
+  row("ascent reach ratio", m.ascent_reach_ratio.median(), m.ascent_reach_ratio.quantile(0.9),
+      "(the same for noise-free steepest ascent; inf = trapped)");
   row("packets", m.packets.median(), m.packets.quantile(0.9), "");
   row("time", m.time_s.median(), m.time_s.quantile(0.9), "s");
   if (m.arrivals > 0) {
@@ -77,16 +80,16 @@ void print_summary_table(std::ostream& out, const experiment::Scenario& s, std::
 
 void write_episode_header(std::ostream& out) {
   out << "episode,seed,success,final_error_m,estimate_error_m,path_length_m,path_ratio,reach_ratio,packets,time_s,"
-         "iterations,holds,arrived,uncertainty_m,rejected_peaks,ascent_reaches,termination\n";
+         "iterations,holds,arrived,uncertainty_m,rejected_peaks,ascent_reaches,ascent_reach_ratio,termination\n";
 }
 
 void write_episode_row(std::ostream& out, const experiment::EpisodeResult& r) {
   char line[512];
-  std::snprintf(line, sizeof line, "%llu,%llu,%d,%.6f,%.6f,%.6f,%.6f,%.6f,%ld,%.3f,%d,%d,%d,%.3f,%d,%d,%s\n",
+  std::snprintf(line, sizeof line, "%llu,%llu,%d,%.6f,%.6f,%.6f,%.6f,%.6f,%ld,%.3f,%d,%d,%d,%.3f,%d,%d,%.6f,%s\n",
                 static_cast<unsigned long long>(r.index), static_cast<unsigned long long>(r.seed), r.success ? 1 : 0,
                 r.final_error_m, r.estimate_error_m, r.path_length_m, r.path_ratio(), r.reach_ratio(), r.packets,
                 r.time_s, r.iterations, r.holds, r.arrived ? 1 : 0, r.uncertainty_m, r.rejected_peaks, r.ascent_reaches ? 1 : 0,
-                r.termination.c_str());
+                r.ascent_reach_ratio(), r.termination.c_str());
   out << line << std::flush;  // results are written as they go
 }
 

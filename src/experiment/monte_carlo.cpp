@@ -164,10 +164,10 @@ EpisodeResult run_scenario_episode(const Scenario& s, std::uint64_t master_seed,
   r.uncertainty_m = summary.uncertainty_m;
   r.rejected_peaks = summary.rejected_peaks;
   const Vec3 start = to_vec3(from_vec3(s.robot.start, s.world.dimensions));
-  r.ascent_reaches = (seek::large_scale_ascent_end(objective, channel, start, s.world.bounds_min, s.world.bounds_max,
-                                                   s.world.dimensions, optimum, s.success_radius_m) -
-                      optimum)
-                         .norm() <= s.success_radius_m;
+  const auto ascent = seek::large_scale_ascent(objective, channel, start, s.world.bounds_min, s.world.bounds_max,
+                                               s.world.dimensions, optimum, s.success_radius_m);
+  r.ascent_reaches = ascent.reached;
+  r.ascent_reach_path_m = ascent.reached ? ascent.path_m : std::numeric_limits<double>::infinity();
   return r;
 }
 
@@ -183,6 +183,7 @@ void MonteCarloSummary::add(const EpisodeResult& r) {
   path_length_m.add(r.path_length_m);
   path_ratio.add(r.path_ratio());
   reach_ratio.add(r.reach_ratio());
+  ascent_reach_ratio.add(r.ascent_reach_ratio());
   packets.add(static_cast<double>(r.packets));
   time_s.add(r.time_s);
 }

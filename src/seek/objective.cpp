@@ -54,7 +54,7 @@ Vec3 large_scale_optimum(const Objective& objective, const radio::Channel& chann
   return best;
 }
 
-Vec3 large_scale_ascent_end(const Objective& objective, const radio::Channel& channel, const Vec3& start,
+Ascent large_scale_ascent(const Objective& objective, const radio::Channel& channel, const Vec3& start,
                             const Vec3& lo, const Vec3& hi, int dims, const Vec3& target, double stop_within_m,
                             double step_m, double max_path_m) {
   const double ascend = sense(objective) == optim::Sense::kMaximize ? 1.0 : -1.0;
@@ -63,8 +63,9 @@ Vec3 large_scale_ascent_end(const Objective& objective, const radio::Channel& ch
   Vec3 x = start, best_x = start;
   double best = f(x);
   int since_best = 0;
-  for (double path = 0.0; path < max_path_m && since_best < 40; path += step_m) {
-    if ((x - target).norm() <= stop_within_m) return x;
+  double path = 0.0;
+  for (; path < max_path_m && since_best < 40; path += step_m) {
+    if ((x - target).norm() <= stop_within_m) return {x, path, true};
     Vec3 g = Vec3::Zero();
     for (int i = 0; i < dims; ++i) {
       Vec3 e = Vec3::Zero();
@@ -78,7 +79,7 @@ Vec3 large_scale_ascent_end(const Objective& objective, const radio::Channel& ch
     if (v > best) best = v, best_x = x, since_best = 0;
     else ++since_best;
   }
-  return best_x;
+  return {best_x, path, (best_x - target).norm() <= stop_within_m};
 }
 
 }  // namespace rftaxis::seek

@@ -74,7 +74,9 @@ TEST(Scenario, ImpossibleValuesAreRejected) {
                                          {"world.dimensions", "4", "world.dimensions"},
                                          {"taxis.algorithm", "gradient_magic", "taxis.algorithm"},
                                          {"objective.seek", "nobody", "objective.seek"},
-                                         {"robot.start", "[1, 2, 3]", "robot.start"}}) {
+                                         {"robot.start", "[1, 2, 3]", "robot.start"},
+                                         {"taxis.continuous.fit_peak", "maybe", "taxis.continuous.fit_peak"},
+                                         {"taxis.continuous.weave_period_m", "0", "taxis.continuous.weave_period_m"}}) {
     const auto e = expect_error(kMinimal, {{c.path, c.value}});
     EXPECT_EQ(e.key(), c.key) << c.path << "=" << c.value << ": " << e.what();
     EXPECT_NE(e.file().find("--set " + c.path), std::string::npos) << e.what();

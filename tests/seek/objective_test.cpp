@@ -46,9 +46,15 @@ TEST(LargeScaleAscent, WithoutShadowingReachesTheNodeThroughAWall) {
   spec.nodes = {{"a", Vec3(16, 12, 0), 20.0}};
   const auto ch = radio::Channel::realize(spec, 1);
   const double step = 0.05;
-  const Vec3 end = large_scale_ascent_end(SeekObjective{0}, ch, Vec3(3, 4, 0), Vec3(0, 0, 0), Vec3(20, 20, 0), 2,
-                                          Vec3(16, 12, 0), 0.0, step);
-  EXPECT_LE((end - Vec3(16, 12, 0)).norm(), 1.0 + 2 * step);  // d0 plus the last step's overshoot
+  const auto ascent = large_scale_ascent(SeekObjective{0}, ch, Vec3(3, 4, 0), Vec3(0, 0, 0), Vec3(20, 20, 0), 2,
+                                         Vec3(16, 12, 0), 0.0, step);
+  EXPECT_LE((ascent.end - Vec3(16, 12, 0)).norm(), 1.0 + 2 * step);  // d0 plus the last step's overshoot
+  // A radial field: the ascent runs straight at the node, |start - node| - d0, to within a step.
+  EXPECT_NEAR(ascent.path_m, (Vec3(16, 12, 0) - Vec3(3, 4, 0)).norm() - 1.0, 2 * step);
+  const auto reach = large_scale_ascent(SeekObjective{0}, ch, Vec3(3, 4, 0), Vec3(0, 0, 0), Vec3(20, 20, 0), 2,
+                                        Vec3(16, 12, 0), 2.0, step);
+  EXPECT_TRUE(reach.reached);
+  EXPECT_NEAR(reach.path_m, (Vec3(16, 12, 0) - Vec3(3, 4, 0)).norm() - 2.0, 2 * step);
 }
 
 // With strong shadowing some starts are trapped; every end point is then a local peak: nothing
@@ -63,8 +69,10 @@ TEST(LargeScaleAscent, EndsAtTheNodeOrAtALocalPeak) {
   int trapped = 0;
   for (int i = 0; i < 20; ++i) {
     const Vec3 start(1.0 + 2.0 * i, i % 2 ? 3.0 : 17.0, 0.0);
-    const Vec3 end = large_scale_ascent_end(SeekObjective{0}, ch, start, lo, hi, 2, node, 1.0);
-    if ((end - node).norm() <= 1.0) continue;
+    const auto ascent = large_scale_ascent(SeekObjective{0}, ch, start, lo, hi, 2, node, 1.0);
+    const Vec3 end = ascent.end;
+    EXPECT_EQ(ascent.reached, (end - node).norm() <= 1.0);
+    if (ascent.reached) continue;
     ++trapped;
     const double top = ch.mean_dbm(0, end);
     for (double r : {0.25, 0.5})

@@ -141,6 +141,27 @@ TEST(TaxisExperiment, ContinuousPeakCheckEscapesLocalPeaks) {
       << "false arrivals " << f1 << " with the check, " << f0 << " without";
 }
 
+// Issue 6, the estimate: the orbit's centroid sits on the up-slope edge of the flat top the
+// log-distance law has inside d0 = 1 m (the shadowing tilt puts it there), so about half its
+// estimates miss the node by more than half the 1 m success radius. Fitting the law itself to what
+// was heard around the peak (seek::fit_log_distance_peak) removes that bias: the same episodes
+// (the same paths up to the accepted peak: the fit changes only what is reported and where the
+// robot stops) put more estimates within r/2, by 3 binomial
+// s.e., and at least the issue's 95 %.
+TEST(TaxisExperiment, ContinuousPeakFitPutsTheEstimateOnTheNode) {
+  auto office = [](const std::string& fit) {
+    return load_scenario(std::filesystem::path(RFTAXIS_SOURCE_DIR) / "examples/office.yaml",
+                         {{"taxis.algorithm", "continuous"}, {"taxis.continuous.fit_peak", fit}});
+  };
+  const std::uint64_t n = 60;
+  const auto fitted = run(office("true"), n), centroid = run(office("false"), n);
+  EXPECT_EQ(fitted.arrivals, centroid.arrivals);  // the same episodes up to the report
+  const double p1 = fitted.fraction(fitted.estimates_within_half), p0 = centroid.fraction(centroid.estimates_within_half);
+  EXPECT_GT(p1 - p0, 3 * std::sqrt(p1 * (1 - p1) / n + p0 * (1 - p0) / n)) << "fit " << p1 << ", centroid " << p0;
+  EXPECT_GE(p1, 0.95);
+  EXPECT_LT(fitted.estimate_error_m.median(), centroid.estimate_error_m.median());
+}
+
 TEST(Quantiles, ExactMedianAndInfinity) {
   Quantiles q;
   for (double v : {3.0, 1.0, 2.0, std::numeric_limits<double>::infinity()}) q.add(v);

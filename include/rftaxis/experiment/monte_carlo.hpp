@@ -35,9 +35,12 @@ struct EpisodeResult {
   /// Noise-free steepest ascent of the large-scale field from the start reaches the optimum (the
   /// world has no local peak trapping a perfect local taxis): seek::large_scale_ascent_end.
   bool ascent_reaches = false;
+  double ascent_reach_path_m = std::numeric_limits<double>::infinity();  ///< that ascent's reach path
   std::string termination;
   double path_ratio() const { return straight_m > 0 ? path_length_m / straight_m : 0.0; }
   double reach_ratio() const { return straight_m > 0 ? reach_path_m / straight_m : 0.0; }
+  /// The reach ratio of a perfect gradient follower in this world (inf where it is trapped).
+  double ascent_reach_ratio() const { return straight_m > 0 ? ascent_reach_path_m / straight_m : 0.0; }
 };
 
 /// A full trace of one episode, for --trajectory and pictures.
@@ -82,6 +85,7 @@ struct MonteCarloSummary {
   std::uint64_t ascent_reaches = 0;         ///< worlds where a perfect local ascent reaches the optimum
   double fraction(std::uint64_t n) const { return runs ? static_cast<double>(n) / static_cast<double>(runs) : 0.0; }
   Quantiles final_error_m, estimate_error_m, path_length_m, path_ratio, reach_ratio, packets, time_s;
+  Quantiles ascent_reach_ratio;  ///< of the noise-free steepest ascent (inf where trapped)
   double success_rate() const { return runs ? static_cast<double>(successes) / static_cast<double>(runs) : 0.0; }
   void add(const EpisodeResult& r);
 };

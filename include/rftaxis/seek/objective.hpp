@@ -55,7 +55,14 @@ Vec3 large_scale_optimum(const Objective& objective, const radio::Channel& chann
 /// (a flat top), it comes within `stop_within_m` of `target`, or it travels `max_path_m`. A start
 /// from which this does not reach the optimum lies in the basin of a local peak (shadowing): no
 /// gradient method gets out of it without exploring. (Walls never trap: a robot crosses them.)
-Vec3 large_scale_ascent_end(const Objective& objective, const radio::Channel& channel, const Vec3& start,
+/// The path it takes to get within `stop_within_m` of the target is the reach path of an ideal
+/// gradient follower: a reference for the reach ratio of any real one.
+struct Ascent {
+  Vec3 end = Vec3::Zero();  ///< where it stopped (its best point)
+  double path_m = 0.0;      ///< path travelled until it stopped
+  bool reached = false;     ///< it came within stop_within_m of the target
+};
+Ascent large_scale_ascent(const Objective& objective, const radio::Channel& channel, const Vec3& start,
                             const Vec3& bounds_min, const Vec3& bounds_max, int dims, const Vec3& target,
                             double stop_within_m, double step_m = 0.05, double max_path_m = 300.0);
 
