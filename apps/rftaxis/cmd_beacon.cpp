@@ -1,9 +1,15 @@
 // `rftaxis beacon`: UDP packets at a fixed rate, for a receiver to measure RSSI on.
 // Payload and pacing: include/rftaxis/io/beacon.hpp; see docs/io.md.
+#include <pthread.h>
+
+#include <csignal>
 #include <cstdio>
+#include <ctime>
 #include <iostream>
 #include <memory>
+#include <stop_token>
 #include <string>
+#include <thread>
 
 #include "commands.hpp"
 #include "rftaxis/io/beacon.hpp"
@@ -27,7 +33,28 @@ int run_beacon(const BeaconArgs& a) {
   if (a.duration_s != 0.0) o.duration_s = a.duration_s;
   o.size_bytes = a.size_bytes;
   io::UdpBeacon beacon(o);
-  const io::BeaconSummary s = beacon.run();
+  // Ctrl-C or SIGTERM ends the run cleanly, with its summary: the signals are blocked here and
+  // taken by a watcher thread (sigtimedwait), which asks the beacon to stop.
+  sigset_t signals;
+  sigemptyset(&signals);
+  sigaddset(&signals, SIGINT);
+  sigaddset(&signals, SIGTERM);
+  sigset_t previous;
+  pthread_sigmask(SIG_BLOCK, &signals, &previous);
+  std::stop_source stop;
+  io::BeaconSummary s;
+  {
+    std::jthread watcher([&](std::stop_token self) {
+      const timespec tick{0, 100'000'000};
+      while (!self.stop_requested())
+        if (sigtimedwait(&signals, nullptr, &tick) > 0) {
+          stop.request_stop();
+          return;
+        }
+    });
+    s = beacon.run(stop.get_token());
+  }
+  pthread_sigmask(SIG_SETMASK, &previous, nullptr);
   char line[200];
   std::snprintf(line, sizeof line,
                 "sent %llu packets to %s in %.3f s (%.2f Hz), %llu send errors, max lateness %.3f ms\n",
@@ -35,6 +62,7 @@ int run_beacon(const BeaconArgs& a) {
                 s.achieved_rate_hz(), static_cast<unsigned long long>(s.send_errors),
                 1e3 * s.max_lateness_s);
   std::cout << line;
+  if (stop.stop_requested()) std::cerr << "beacon: stopped by signal\n";
   return s.packets_sent > 0 || s.send_errors == 0 ? 0 : 1;
 }
 

@@ -41,6 +41,16 @@ check bad_set 2 "$bin" field --set radio.path_loss.exponent=-2 --out "$work/bad"
 expect_in bad_set_msg "$work/bad_set.err" "radio.path_loss.exponent: must be > 0, got -2"
 check missing_file 2 "$bin" field --scenario "$work/nope.yaml"
 check bad_points 2 "$bin" field --points "$work/bad.yaml" --out "$work/bad"
+# beacon: SIGINT ends an endless run cleanly, with its summary and exit 0.
+"$bin" beacon --to 127.0.0.1:9 --rate 200 >"$work/beacon_sigint.out" 2>"$work/beacon_sigint.err" &
+beacon_pid=$!
+sleep 0.5
+kill -INT "$beacon_pid"
+wait "$beacon_pid"
+beacon_rc=$?
+if [[ $beacon_rc -eq 0 ]]; then passes=$((passes + 1)); else echo "FAIL beacon_sigint: exit $beacon_rc"; failures=$((failures + 1)); fi
+expect_in beacon_sigint_summary "$work/beacon_sigint.out" "^sent [1-9][0-9]* packets to 127.0.0.1:9"
+expect_in beacon_sigint_note "$work/beacon_sigint.err" "stopped by signal"
 
 echo "$passes passed, $failures failed"
 [[ $failures -eq 0 ]]

@@ -5,8 +5,11 @@
 // its local odometry frame, and steers toward the fitted gradient with a bounded turn rate.
 // Each time the fitted gradient points behind it (it has passed the optimum) the scale c_k =
 // (k+1)^-alpha_c shrinks speed, weave and window, so it spirals in; once its turning circle is
-// smaller than the arrival radius it declares arrival, orbits on for estimate_path_m, reports the
-// centroid of that orbit as the estimate with its RMS radius as uncertainty, and drives there.
+// smaller than the arrival radius it declares arrival, orbits on for estimate_path_m, reports an
+// estimate with the orbit's RMS radius as uncertainty, and drives there. The estimate is the
+// orbit's centroid, or with fit_peak (seek) the node position fitted by the log-distance law to
+// what it heard around the orbit (seek::fit_log_distance_peak: the centroid sits on the up-slope
+// edge of the law's flat top inside d0).
 // Peak check (seek): a radio node is a sharp peak of its own RSSI (the log-distance law drops
 // 10 gamma log10(3) ~ 14 dB from 1 m to 3 m at gamma = 3), a shadowing bump is not. Before it accepts
 // an orbit the robot compares the mean level it heard near the orbit centroid with the highest of
