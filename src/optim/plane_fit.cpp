@@ -7,6 +7,19 @@
 
 namespace rftaxis::optim {
 
+double robust_scale(std::span<const double> abs_residuals) {
+  if (abs_residuals.empty()) return 0.0;
+  std::vector<double> r(abs_residuals.begin(), abs_residuals.end());
+  const auto mid = r.begin() + static_cast<std::ptrdiff_t>(r.size() / 2);
+  std::nth_element(r.begin(), mid, r.end());
+  return 1.4826 * *mid;
+}
+
+void huber_weights(std::span<const double> abs_residuals, double k, std::span<double> weights) {
+  for (std::size_t j = 0; j < abs_residuals.size(); ++j)
+    weights[j] = abs_residuals[j] <= k ? 1.0 : k / abs_residuals[j];
+}
+
 std::optional<PlaneFit> fit_plane(std::span<const PlaneSample> samples, const PlaneFitOptions& options) {
   if (samples.empty()) return std::nullopt;
   const auto p = samples.front().position.size();
@@ -26,22 +39,18 @@ std::optional<PlaneFit> fit_plane(std::span<const PlaneSample> samples, const Pl
   const double min_eig = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(scatter).eigenvalues().minCoeff();
   if (!(min_eig > options.min_spread2)) return std::nullopt;
 
-  Eigen::VectorXd w = Eigen::VectorXd::Ones(n), beta(p + 1);
+  Eigen::VectorXd w = Eigen::VectorXd::Ones(n), beta(p + 1), abs_r(n);
   Eigen::MatrixXd normal(p + 1, p + 1);
   double scale = 0.0;
-  std::vector<double> abs_r(static_cast<std::size_t>(n));
   for (int it = 0; it <= options.robust_iterations; ++it) {
     const Eigen::MatrixXd wd = w.asDiagonal() * design;
     normal = design.transpose() * wd;
     beta = normal.ldlt().solve(wd.transpose() * y);
-    const Eigen::VectorXd r = y - design * beta;
-    for (Eigen::Index j = 0; j < n; ++j) abs_r[static_cast<std::size_t>(j)] = std::abs(r(j));
-    auto mid = abs_r.begin() + static_cast<std::ptrdiff_t>(abs_r.size() / 2);
-    std::nth_element(abs_r.begin(), mid, abs_r.end());
-    scale = 1.4826 * *mid;
+    abs_r = (y - design * beta).cwiseAbs();
+    const std::span<const double> r(abs_r.data(), static_cast<std::size_t>(n));
+    scale = robust_scale(r);
     if (it == options.robust_iterations || scale <= 0.0) break;
-    const double k = options.huber_k * scale;
-    for (Eigen::Index j = 0; j < n; ++j) w(j) = std::abs(r(j)) <= k ? 1.0 : k / std::abs(r(j));
+    huber_weights(r, options.huber_k * scale, std::span<double>(w.data(), static_cast<std::size_t>(n)));
   }
   if (!beta.allFinite()) return std::nullopt;
   PlaneFit fit;

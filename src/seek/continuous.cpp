@@ -186,19 +186,18 @@ ContinuousResult run_continuous(const Objective& objective, const ContinuousOpti
     return heard;
   };
   // Accept the peak at `candidate`: the estimate is the fitted node position where the fit holds.
-  auto accept = [&] {
+  auto accept = [&](std::span<const optim::PlaneSample> heard) {
     if (o.fit_peak) {
       PeakFitOptions fo;
       fo.reference_distance_m = o.reference_distance_m;
       fo.radius_m = 4.0 * o.prominence_radius_m / 3.0;
-      const auto heard = heard_samples();
       if (const auto fit = fit_log_distance_peak(heard, candidate, fo)) candidate = fit->position;
     }
     return accepted = true;
   };
   auto judge = [&](const VecN& centre) {
-    if (!check_peaks) return accept();
     const auto heard = heard_samples();
+    if (!check_peaks) return accept(heard);
     const auto prom = peak_prominence_db(heard, centre, o.prominence_radius_m, o.min_ring_packets, ascend);
     if (!prom && !verifying) {  // too little heard around it: drive the ring, then judge again
       candidate = centre;
@@ -221,7 +220,7 @@ ContinuousResult run_continuous(const Objective& objective, const ContinuousOpti
     if (value >= o.min_prominence_db) {
       out.prominence_db = value;
       candidate = centre;
-      return accept();
+      return accept(heard);
     }
     rejected.push_back({centre, prom ? value : std::numeric_limits<double>::quiet_NaN()});
     ++out.rejected_peaks;

@@ -147,11 +147,9 @@ std::optional<PeakFit> fit_log_distance_peak(std::span<const optim::PlaneSample>
     if (!std::isfinite(best.cost)) return std::nullopt;
     std::vector<double> r(near.size());
     for (std::size_t j = 0; j < near.size(); ++j) r[j] = std::abs(residual(near[j], q, best.beta, d0));
-    std::vector<double> sorted = r;
-    std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
-    scale = 1.4826 * sorted[sorted.size() / 2];
-    if (!(scale > 0.0)) break;
-    for (std::size_t j = 0; j < near.size(); ++j) w[j] = r[j] <= o.huber_k * scale ? 1.0 : o.huber_k * scale / r[j];
+    scale = optim::robust_scale(r);
+    if (pass == o.robust_iterations || !(scale > 0.0)) break;
+    optim::huber_weights(r, o.huber_k * scale, w);
   }
   if (!(best.beta[1] > 0.0)) return std::nullopt;
   if (q.norm() > o.search_radius_m - 0.05) return std::nullopt;  // on the edge: the peak is elsewhere

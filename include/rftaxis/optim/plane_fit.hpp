@@ -39,4 +39,10 @@ struct PlaneFit {
 /// nullopt when fewer than p + 2 samples or the spread is degenerate.
 std::optional<PlaneFit> fit_plane(std::span<const PlaneSample> samples, const PlaneFitOptions& options = {});
 
+// The two steps of Huber IRLS, shared by every robust fit here (also seek::fit_log_distance_peak).
+/// The robust residual scale 1.4826 * median |r| (consistent for Gaussian noise); 0 when empty.
+double robust_scale(std::span<const double> abs_residuals);
+/// Huber weights for residuals |r| and threshold k (in the residuals' units): 1 if |r| <= k, else k / |r|.
+void huber_weights(std::span<const double> abs_residuals, double k, std::span<double> weights);
+
 }  // namespace rftaxis::optim
