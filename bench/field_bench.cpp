@@ -1,6 +1,6 @@
 // Field evaluation rates (Google Benchmark). items_per_second = field samples per second, one core.
 // Path loss alone; + walls (10 / 100 / 1000, indexed, and brute force for the ratio); + 24-wave
-// multipath; + shadowing; and the same along straight lines with the incremental LineSampler.
+// multipath; + shadowing.
 // Read rates as ratios within one run (the machine varies between runs).
 #include <benchmark/benchmark.h>
 
@@ -8,13 +8,12 @@
 
 #include "rftaxis/core/rng.hpp"
 #include "rftaxis/radio/channel.hpp"
-#include "rftaxis/radio/line_sampler.hpp"
 #include "bench_world.hpp"
 
 namespace rftaxis::radio {
 namespace {
 
-using namespace bench_world;  // random_floor, robot_path, robot_legs, Leg, kLegSteps
+using namespace bench_world;  // random_floor, robot_path
 
 ChannelSpec spec_with(int walls, bool fading, bool shadowing) {
   ChannelSpec spec;
@@ -104,49 +103,6 @@ void BM_FadingOnly24Direct(benchmark::State& state) {  // MultipathFading::gain_
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()));
 }
 BENCHMARK(BM_FadingOnly24Direct);
-
-void BM_FadingOnly24Incremental(benchmark::State& state) {  // FadingLineSampler, restarted per leg
-  const auto f = fading24();
-  const auto legs = robot_legs(16);
-  FadingLineSampler line(f, legs[0].start, legs[0].step);
-  std::vector<double> out(kLegSteps);
-  std::size_t leg = 0;
-  for (auto _ : state) {
-    const Leg& l = legs[leg++ & 15];
-    line.restart(l.start, l.step);
-    line.fill_gain_db(out);
-    benchmark::DoNotOptimize(out.data());
-  }
-  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * kLegSteps));
-}
-BENCHMARK(BM_FadingOnly24Incremental);
-
-// --- whole channel along lines ------------------------------------------------------------------
-
-void run_lines(benchmark::State& state, const ChannelSpec& spec) {
-  const auto ch = Channel::realize(spec, 1);
-  const auto legs = robot_legs(16);
-  LineSampler line(ch, spec, 1, 0, legs[0].start, legs[0].step);
-  std::vector<double> out(kLegSteps);
-  std::size_t leg = 0;
-  for (auto _ : state) {
-    const Leg& l = legs[leg++ & 15];
-    line.restart(l.start, l.step);  // a new leg: rotations, wall events, exact phasors
-    line.fill(out);
-    benchmark::DoNotOptimize(out.data());
-  }
-  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * kLegSteps));
-}
-
-void BM_LineSamplerFading24(benchmark::State& state) {  // path loss + 10 walls + 24-wave fading
-  run_lines(state, spec_with(10, true, false));
-}
-BENCHMARK(BM_LineSamplerFading24);
-
-void BM_LineSamplerFullChannel(benchmark::State& state) {  // + 100 walls + shadowing (256 cosines)
-  run_lines(state, spec_with(100, true, true));
-}
-BENCHMARK(BM_LineSamplerFullChannel);
 
 }  // namespace
 }  // namespace rftaxis::radio

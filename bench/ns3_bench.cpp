@@ -6,7 +6,7 @@
 // LogDistance chained (SetNext) with NakagamiPropagationLossModel, m = 1 (Rayleigh) in every
 // distance band -- a fresh Erlang(1) draw per call, i.e. fading that is *not* frozen in space.
 // Ours: path loss only (Channel::mean_dbm), and path loss + 10 walls + 24-wave frozen multipath
-// both point by point (Channel::received_dbm) and along the legs (LineSampler).
+// point by point (Channel::received_dbm), as the simulated robot evaluates them.
 // Rates are samples per second (items_per_second); after the table, each of ours is printed as a
 // ratio to ns-3's LogDistance and to LogDistance + Nakagami, from the medians of this run.
 //
@@ -24,7 +24,6 @@
 
 #include "rftaxis/core/rng.hpp"
 #include "rftaxis/radio/channel.hpp"
-#include "rftaxis/radio/line_sampler.hpp"
 #include "bench_world.hpp"
 
 namespace rftaxis::radio {
@@ -99,34 +98,14 @@ void run_ours_direct(benchmark::State& state, int walls, bool fading) {
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * kLegSteps));
 }
 
-void run_ours_line(benchmark::State& state, int walls, bool fading) {
-  const auto spec = spec_with(walls, fading);
-  const auto ch = Channel::realize(spec, 1);
-  const auto legs = robot_legs(16);
-  LineSampler line(ch, spec, 1, 0, legs[0].start, legs[0].step);
-  std::vector<double> out(kLegSteps);
-  std::size_t leg = 0;
-  for (auto _ : state) {
-    const Leg& l = legs[leg++ & 15];
-    line.restart(l.start, l.step);
-    line.fill(out);
-    benchmark::DoNotOptimize(out.data());
-  }
-  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * kLegSteps));
-}
-
 void BM_Ns3LogDistance(benchmark::State& s) { run_ns3(s, false); }
 void BM_Ns3LogDistanceNakagami(benchmark::State& s) { run_ns3(s, true); }
 void BM_OursPathLoss(benchmark::State& s) { run_ours_direct(s, 0, false); }
-void BM_OursPathLossLine(benchmark::State& s) { run_ours_line(s, 0, false); }
 void BM_OursWalls10Fading24Direct(benchmark::State& s) { run_ours_direct(s, 10, true); }
-void BM_OursWalls10Fading24Line(benchmark::State& s) { run_ours_line(s, 10, true); }
 BENCHMARK(BM_Ns3LogDistance);
 BENCHMARK(BM_Ns3LogDistanceNakagami);
 BENCHMARK(BM_OursPathLoss);
-BENCHMARK(BM_OursPathLossLine);
 BENCHMARK(BM_OursWalls10Fading24Direct);
-BENCHMARK(BM_OursWalls10Fading24Line);
 
 // Console output as usual, plus the items_per_second of every run (or median aggregate) by name.
 class RateReporter : public benchmark::ConsoleReporter {

@@ -66,6 +66,8 @@ std::vector<QualityRow> run_quality_suite(const std::vector<std::filesystem::pat
         row.half_radius_rate = m.fraction(m.estimates_within_half);
         row.local_ascent_ceiling = m.fraction(m.ascent_reaches);
         row.ascent_reach_ratio_median = m.ascent_reach_ratio.median();
+        row.noticed_reach_ratio_median = m.noticed_reach_ratio.median();
+        row.arrival_rate = m.fraction(m.arrivals);
       } catch (const ConfigError& e) {
         if (!variant.may_be_missing) throw;
         row.available = false;
@@ -80,8 +82,9 @@ std::vector<QualityRow> run_quality_suite(const std::vector<std::filesystem::pat
 
 void print_quality_table(std::ostream& out, const std::vector<QualityRow>& rows) {
   out << "| scenario | algorithm | runs | success | est. within r/2 | final err. median [m] | final err. p90 [m] | "
-         "estimate err. median [m] | path ratio | reach ratio | packets | time [s] | ascent ceiling | ascent reach ratio |\n"
-         "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+         "estimate err. median [m] | path ratio | reach ratio | noticed reach ratio | declared | packets | time [s] | "
+         "ascent ceiling | ascent reach ratio |\n"
+         "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
   char line[512];
   auto num = [](double v, const char* fmt) {
     if (std::isinf(v)) return std::string("inf");
@@ -92,18 +95,19 @@ void print_quality_table(std::ostream& out, const std::vector<QualityRow>& rows)
   std::vector<std::string> notes;
   for (const auto& r : rows) {
     if (!r.available) {
-      std::snprintf(line, sizeof line, "| %s | %s | - | n/a | | | | | | | | | | |\n", r.scenario.c_str(), r.algorithm.c_str());
+      std::snprintf(line, sizeof line, "| %s | %s | - | n/a | | | | | | | | | | | | |\n", r.scenario.c_str(), r.algorithm.c_str());
       out << line;
       if (std::find(notes.begin(), notes.end(), r.algorithm + ": " + r.note) == notes.end())
         notes.push_back(r.algorithm + ": " + r.note);
       continue;
     }
-    std::snprintf(line, sizeof line, "| %s | %s | %llu | %.2f | %.2f | %s | %s | %s | %s | %s | %.0f | %.0f | %.2f | %s |\n",
+    std::snprintf(line, sizeof line, "| %s | %s | %llu | %.2f | %.2f | %s | %s | %s | %s | %s | %s | %.2f | %.0f | %.0f | %.2f | %s |\n",
                   r.scenario.c_str(), r.algorithm.c_str(), static_cast<unsigned long long>(r.runs), r.success_rate,
                   r.half_radius_rate,
                   num(r.final_error_median_m, "%.2f").c_str(), num(r.final_error_p90_m, "%.2f").c_str(),
                   num(r.estimate_error_median_m, "%.2f").c_str(), num(r.path_ratio_median, "%.2f").c_str(),
-                  num(r.reach_ratio_median, "%.2f").c_str(), r.packets_median, r.time_median_s,
+                  num(r.reach_ratio_median, "%.2f").c_str(), num(r.noticed_reach_ratio_median, "%.2f").c_str(),
+                  r.arrival_rate, r.packets_median, r.time_median_s,
                   r.local_ascent_ceiling, num(r.ascent_reach_ratio_median, "%.2f").c_str());
     out << line;
   }
@@ -124,6 +128,8 @@ nlohmann::json quality_json(const std::vector<QualityRow>& rows) {
       j["estimate_error_m"] = {{"median", finite_or_null(r.estimate_error_median_m)}};
       j["path_ratio"] = {{"median", finite_or_null(r.path_ratio_median)}};
       j["reach_ratio"] = {{"median", finite_or_null(r.reach_ratio_median)}};
+      j["noticed_reach_ratio"] = {{"median", finite_or_null(r.noticed_reach_ratio_median)}};
+      j["arrival_rate"] = r.arrival_rate;
       j["packets"] = {{"median", r.packets_median}};
       j["time_s"] = {{"median", r.time_median_s}};
       j["estimate_within_half_radius"] = r.half_radius_rate;

@@ -38,6 +38,8 @@ struct QualityRow {
   double half_radius_rate = 0;      ///< reported estimate within half the success radius
   double local_ascent_ceiling = 0;  ///< worlds where noise-free steepest ascent reaches the optimum
   double ascent_reach_ratio_median = 0;  ///< that ascent's reach ratio (inf where trapped)
+  double noticed_reach_ratio_median = 0;  ///< reach ratio of passes the robot noticed (inf: most not)
+  double arrival_rate = 0;                ///< episodes where the robot declared it was there
   double wall_s = 0;  ///< how long the row took to compute
 };
 

@@ -24,7 +24,8 @@ struct DemoOptions {
 
 int run_demo(const DemoOptions& o) {
   const experiment::Scenario s = o.scenario.load();
-  const auto channel = radio::Channel::realize(s.channel, s.seed);
+  // Every picture shows the world of episode 0, the one the demo's robots drive in.
+  const auto channel = experiment::episode_channel(s, s.seed, 0);
   const std::filesystem::path dir(o.out);
   std::filesystem::create_directories(dir);
   std::cerr << "demo: scenario " << s.source << ", " << channel.node_count() << " node(s), "
@@ -42,7 +43,7 @@ int run_demo(const DemoOptions& o) {
   const Vec3 a = s.robot.start;
   const Vec3 b = a + 3.0 * (channel.node(target).position - a).normalized();
   const auto line = experiment::line_points(a, b, channel.wavelength_m() / 10.0);
-  const auto rows = experiment::survey(channel, s.measurement, line, {target}, true, derive_seed(s.seed, Stream::kSensor));
+  const auto rows = experiment::survey(channel, s.measurement, line, {target}, true, experiment::episode_stream_seed(s.seed, 0, Stream::kSensor));
   std::ofstream csv(dir / "fading_line.csv");
   experiment::write_csv(csv, channel, rows, s.world.dimensions, true);
   render_line_profile(channel, rows, target, a, 4.0 * channel.wavelength_m(), dir / "fading_line.png");

@@ -10,6 +10,7 @@
 #include "field_figures.hpp"
 #include "rftaxis/core/error.hpp"
 #include "rftaxis/experiment/field_survey.hpp"
+#include "rftaxis/experiment/monte_carlo.hpp"
 #include "scenario_options.hpp"
 
 namespace rftaxis::cli {
@@ -28,6 +29,7 @@ struct FieldOptions {
   bool fading = false;  // heatmap of received_dbm instead of mean_dbm
   std::vector<std::string> nodes;
   std::string out = "out/field";
+  std::uint64_t episode = 0;  // the world of this episode of the scenario's seed
 };
 
 Vec3 parse_point(const std::string& text, int dims) {
@@ -48,7 +50,8 @@ Vec3 parse_point(const std::string& text, int dims) {
 
 int run_field(const FieldOptions& o) {
   const experiment::Scenario s = o.scenario.load();
-  const auto channel = radio::Channel::realize(s.channel, s.seed);
+  // The same world episode `episode` of `simulate --seed <scenario seed>` drives in.
+  const auto channel = experiment::episode_channel(s, s.seed, o.episode);
   const int dims = s.world.dimensions;
   std::vector<std::uint32_t> nodes;
   for (const auto& name : o.nodes) {
@@ -61,7 +64,7 @@ int run_field(const FieldOptions& o) {
 
   const std::filesystem::path dir(o.out);
   std::filesystem::create_directories(dir);
-  const std::uint64_t sensor_seed = derive_seed(s.seed, Stream::kSensor);
+  const std::uint64_t sensor_seed = experiment::episode_stream_seed(s.seed, o.episode, Stream::kSensor);
   const int modes = !o.line.empty() + !o.points.empty() + o.grid;
   if (modes > 1) throw ConfigError("<command line>", 0, "--line/--grid/--points", "give at most one sampling mode");
 
@@ -116,6 +119,9 @@ void add_field_command(CLI::App& app, int& exit_code) {
   sub->add_flag("--measured", opts->measured, "Add one simulated reading per point (measured_dbm; always on for --line)");
   sub->add_flag("--fading", opts->fading, "Heatmap of the received field with fading instead of the mean field");
   sub->add_option("--node", opts->nodes, "Only these nodes (repeatable; default all)");
+  sub->add_option("--episode", opts->episode,
+                  "Episode whose world to sample (the world simulate's episode K sees with the scenario's seed)")
+      ->capture_default_str();
   sub->add_option("--out", opts->out, "Output directory")->capture_default_str();
   sub->callback([opts, &exit_code] { exit_code = run_field(*opts); });
 }

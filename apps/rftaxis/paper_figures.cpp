@@ -73,14 +73,14 @@ void add_run(plot::Heatmap& map, const experiment::Trace& t, const std::string& 
 
 Figure fading_figure(const FigureOptions& o) {
   const experiment::Scenario s = bench_scenario(o, "office_ground.yaml");
-  const auto channel = radio::Channel::realize(s.channel, s.seed);
+  const auto channel = experiment::episode_channel(s, s.seed, 0);  // the world of episode 0
   const auto target = static_cast<std::uint32_t>(*channel.find_node(s.objective.nodes.front()));
   const double lambda = channel.wavelength_m();
   // 2 m from the robot's start towards the node, a packet every lambda/20.
   const Vec3 a = s.robot.start;
   const Vec3 b = a + 2.0 * (channel.node(target).position - a).normalized();
   const auto rows = experiment::survey(channel, s.measurement, experiment::line_points(a, b, lambda / 20), {target},
-                                       true, derive_seed(s.seed, Stream::kSensor));
+                                       true, experiment::episode_stream_seed(s.seed, 0, Stream::kSensor));
   for (const char* ext : {".png", ".svg"})
     render_line_profile(channel, rows, target, a, 4.0 * lambda, o.out / (std::string("fig1_fading") + ext));
   // Fades (local minima of the true field below its 4-lambda mean by > 10 dB), spacing in lambda.

@@ -34,6 +34,7 @@ nlohmann::json summary_json(const experiment::Scenario& s, std::uint64_t seed, c
               {"path_length_m", med(m.path_length_m)},
               {"path_ratio", med(m.path_ratio)},
               {"reach_ratio", mp(m.reach_ratio)},
+              {"noticed_reach_ratio", mp(m.noticed_reach_ratio)},
               {"packets", med(m.packets)},
               {"time_s", med(m.time_s)},
               {"estimate_within_half_radius", m.fraction(m.estimates_within_half)},
@@ -66,6 +67,8 @@ void print_summary_table(std::ostream& out, const experiment::Scenario& s, std::
   row("path length", m.path_length_m.median(), m.path_length_m.quantile(0.9), "m");
   row("path ratio", m.path_ratio.median(), m.path_ratio.quantile(0.9), "(path / straight line)");
   row("reach ratio", m.reach_ratio.median(), m.reach_ratio.quantile(0.9), "(path to first arrival / straight; inf = never)");
+  row("noticed reach ratio", m.noticed_reach_ratio.median(), m.noticed_reach_ratio.quantile(0.9),
+      "(whole path / straight when the robot declared it was there and was right; inf = otherwise)");
   row("ascent reach ratio", m.ascent_reach_ratio.median(), m.ascent_reach_ratio.quantile(0.9),
       "(the same for noise-free steepest ascent; inf = trapped)");
   row("packets", m.packets.median(), m.packets.quantile(0.9), "");

@@ -16,8 +16,12 @@ namespace rftaxis::experiment {
 
 std::uint64_t episode_seed(std::uint64_t master_seed, std::uint64_t index) { return derive_seed(master_seed, index); }
 
+std::uint64_t episode_stream_seed(std::uint64_t master_seed, std::uint64_t index, Stream stream) {
+  return derive_seed(episode_seed(master_seed, index), stream);
+}
+
 radio::Channel episode_channel(const Scenario& s, std::uint64_t master_seed, std::uint64_t index) {
-  return radio::Channel::realize(s.channel, derive_seed(episode_seed(master_seed, index), Stream::kChannel));
+  return radio::Channel::realize(s.channel, episode_stream_seed(master_seed, index, Stream::kChannel));
 }
 
 seek::Objective make_objective(const Scenario& s, const radio::Channel& channel) {
@@ -42,7 +46,6 @@ seek::EpisodeOptions make_options(const Scenario& s, const radio::Channel& chann
   o.gains = optim::GainSchedule{g.a, g.A, g.alpha, g.h, g.gamma};
   o.calibrate_gains = g.calibrate;
   o.first_step_m = g.first_step_m;
-  o.noise_sigma_db = std::max(s.measurement.noise_sigma_db, 0.5);
   o.wavelength_m = channel.wavelength_m();
   o.max_step_m = s.taxis.max_step_m;
   o.iterations = s.taxis.iterations;
@@ -52,6 +55,8 @@ seek::EpisodeOptions make_options(const Scenario& s, const radio::Channel& chann
   o.packet_rate_hz = s.measurement.packet_rate_hz;
   o.speed_mps = s.robot.speed_mps;
   o.time_budget_s = s.taxis.time_budget_s;
+  o.stop_window = s.taxis.stop_window;
+  o.stop_drift_ratio = s.taxis.stop_drift_ratio;
   o.distance_budget_m = s.taxis.distance_budget_m;
   o.chemotaxis.run_length = s.taxis.chemotaxis.run_length_m;
   o.chemotaxis.hysteresis = s.taxis.chemotaxis.hysteresis_db;
@@ -68,13 +73,7 @@ seek::EpisodeOptions make_options(const Scenario& s, const radio::Channel& chann
   o.continuous.min_prominence_db = s.objective.kind == ObjectiveSpec::Kind::kSeek ? c.min_prominence_db : 0.0;
   o.continuous.escape_m = c.escape_m;
   o.continuous.fit_peak = s.objective.kind == ObjectiveSpec::Kind::kSeek && c.fit_peak;
-  // The law the peak fit assumes: the scenario's d0 (Friis has none: its far field from 3 lambda).
-  o.continuous.reference_distance_m = std::visit(
-      [&](const auto& m) {
-        if constexpr (requires { m.reference_distance_m; }) return m.reference_distance_m;
-        else return 3.0 * channel.wavelength_m();
-      },
-      s.channel.path_loss);
+  o.continuous.peak_core_radii_m = c.peak_core_radii_m;  // the robot's assumption, not the world's
   o.continuous.decorrelation_m = channel.wavelength_m() / 2.0;
   o.continuous.packet_rate_hz = s.measurement.packet_rate_hz;
   o.continuous.time_budget_s = s.taxis.time_budget_s;
@@ -183,6 +182,7 @@ void MonteCarloSummary::add(const EpisodeResult& r) {
   path_length_m.add(r.path_length_m);
   path_ratio.add(r.path_ratio());
   reach_ratio.add(r.reach_ratio());
+  noticed_reach_ratio.add(r.noticed_reach_ratio());
   ascent_reach_ratio.add(r.ascent_reach_ratio());
   packets.add(static_cast<double>(r.packets));
   time_s.add(r.time_s);

@@ -95,6 +95,12 @@ void read_radio(const MapReader& top, Scenario& s) {
       // Default L0: Friis at d0 and the carrier frequency.
       const radio::FriisPathLoss friis{s.channel.frequency_hz, 1.0, 0.0};
       m.reference_loss_db = pl.number("reference_loss_db", friis.loss_db(m.reference_distance_m));
+      m.near_field = pl.choice("near_field", {"flat", "continued"}, 0) == 1
+                         ? radio::LogDistancePathLoss::NearField::kContinued
+                         : radio::LogDistancePathLoss::NearField::kFlat;
+      m.min_distance_m = pl.number("min_distance_m", std::min(m.min_distance_m, m.reference_distance_m));
+      pl.check("min_distance_m", m.min_distance_m > 0.0 && m.min_distance_m <= m.reference_distance_m,
+               "must be in (0, reference_distance_m] m");
       s.channel.path_loss = m;
     } else {
       radio::FriisPathLoss m;
@@ -235,6 +241,12 @@ void read_taxis(const MapReader& top, Scenario& s) {
   t.check("time_budget_s", taxis.time_budget_s >= 0.0, "must be >= 0 s (0 = none)");
   taxis.distance_budget_m = t.number("distance_budget_m", 0.0);
   t.check("distance_budget_m", taxis.distance_budget_m >= 0.0, "must be >= 0 m (0 = none)");
+  taxis.stop_window = t.integer("stop_window", taxis.stop_window);
+  t.check("stop_window", taxis.stop_window >= 0 && taxis.stop_window <= taxis.iterations,
+          "must be in [0, iterations] (0 = no stopping rule)");
+  taxis.stop_drift_ratio = t.number("stop_drift_ratio", taxis.stop_drift_ratio);
+  t.check("stop_drift_ratio", taxis.stop_drift_ratio > 0.0 && taxis.stop_drift_ratio < 1.0, "must be in (0, 1)");
+  if (!gradient_sa) note_ignored("stop_window"), note_ignored("stop_drift_ratio");
   if (taxis.algorithm != TaxisSpec::Algorithm::kChemotaxis) note_ignored("chemotaxis");
   {
     const MapReader c = t.map("chemotaxis");
@@ -265,6 +277,10 @@ void read_taxis(const MapReader& top, Scenario& s) {
     c.check("min_prominence_db", cs.min_prominence_db >= 0.0, "must be >= 0 dB (0 = no peak check)");
     cs.escape_m = c.number("escape_m", cs.escape_m);
     cs.fit_peak = c.boolean("fit_peak", cs.fit_peak);
+    if (c.has("peak_core_radii_m")) cs.peak_core_radii_m = c.number_list("peak_core_radii_m");
+    c.check("peak_core_radii_m", !cs.peak_core_radii_m.empty() && cs.peak_core_radii_m.size() <= 16,
+            "must list 1 to 16 radii");
+    for (const double r : cs.peak_core_radii_m) c.check("peak_core_radii_m", r > 0.0 && r <= 10.0, "radii must be in (0, 10] m");
     c.check("escape_m", cs.escape_m > 0.0, "must be > 0 m");
     c.finish();
   }

@@ -114,6 +114,15 @@ std::vector<std::string> MapReader::text_list(const std::string& key) const {
   return out;
 }
 
+std::vector<double> MapReader::number_list(const std::string& key) const {
+  if (!has(key)) fail(key, "required key is missing");
+  const YAML::Node n = raw(key);
+  if (!n.IsSequence()) fail_at(n, key_path(key), "expected a list of numbers");
+  std::vector<double> out;
+  for (const auto& item : n) out.push_back(as_number(item, key));
+  return out;
+}
+
 int MapReader::choice(const std::string& key, const std::vector<std::string>& choices, int fallback) const {
   if (!has(key)) {
     used_.insert(key);

@@ -41,6 +41,7 @@ class MapReader {
   /// A position/vector of `dims` numbers.
   Vec3 vector(const std::string& key, int dims) const;
   std::vector<std::string> text_list(const std::string& key) const;
+  std::vector<double> number_list(const std::string& key) const;  ///< required
   /// One of `choices`, returns its index.
   int choice(const std::string& key, const std::vector<std::string>& choices, int fallback) const;
   MapReader map(const std::string& key) const;

@@ -14,6 +14,7 @@ std::string_view to_string(Termination t) {
     case Termination::kRunning: return "running";
     case Termination::kIterationLimit: return "iteration limit reached";
     case Termination::kTooManyHolds: return "too many consecutive holds";
+    case Termination::kStalled: return "stalled (iterates stopped drifting)";
   }
   return "unknown";
 }
@@ -29,6 +30,8 @@ void SaOptions::validate() const {
   if (min_packets < 0) fail("optim.min_packets", ">= 0", min_packets);
   if (iterations < 0) fail("optim.iterations", ">= 0", iterations);
   if (max_consecutive_holds < 1) fail("optim.max_consecutive_holds", ">= 1", max_consecutive_holds);
+  if (stop_window < 0) fail("taxis.stop_window", ">= 0 (0: no stopping rule)", stop_window);
+  if (!(stop_drift_ratio > 0.0 && stop_drift_ratio < 1.0)) fail("taxis.stop_drift_ratio", "in (0, 1)", stop_drift_ratio);
 }
 
 StochasticApproximation::StochasticApproximation(Estimator estimator, Options options,
@@ -38,6 +41,10 @@ StochasticApproximation::StochasticApproximation(Estimator estimator, Options op
   if (x_.size() < 1) throw Error("optim.x0: dimension must be >= 1, got 0");
   if (!x_.allFinite()) throw Error("optim.x0: must be finite");
   sum_x_ = Eigen::VectorXd::Zero(x_.size());
+  if (options_.stop_window > 0) {
+    recent_x_.assign(static_cast<std::size_t>(options_.stop_window) + 1, x_);
+    recent_step_.assign(static_cast<std::size_t>(options_.stop_window), 0.0);
+  }
 }
 
 ProbePlan StochasticApproximation::propose(Rng& rng) {
@@ -94,6 +101,18 @@ Step StochasticApproximation::update(std::span<const Observation> observations) 
   consecutive_holds_ = 0;
   summary_.iterations = k_;
   summary_.step_distance += length;
+  if (options_.stop_window > 0) {  // the drift of the last m steps, from the robot's own iterates
+    const auto m = static_cast<std::size_t>(options_.stop_window);
+    const auto k = static_cast<std::size_t>(k_);
+    recent_x_[k % (m + 1)] = x_;
+    recent_step_[k % m] = length;
+    if (k >= m) {
+      double path = 0.0;
+      for (const double l : recent_step_) path += l;
+      const double net = (x_ - recent_x_[(k - m) % (m + 1)]).norm();
+      stalled_ = path > 0.0 && net < options_.stop_drift_ratio * path;
+    }
+  }
   step.displacement = std::move(d);
   return step;
 }
@@ -106,6 +125,7 @@ Eigen::VectorXd StochasticApproximation::average() const {
 Termination StochasticApproximation::termination() const {
   if (k_ >= options_.iterations) return Termination::kIterationLimit;
   if (consecutive_holds_ >= options_.max_consecutive_holds) return Termination::kTooManyHolds;
+  if (stalled_) return Termination::kStalled;
   return Termination::kRunning;
 }
 

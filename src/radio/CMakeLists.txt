@@ -1,7 +1,7 @@
-rftaxis_module(radio SOURCES path_loss.cpp walls.cpp shadowing.cpp fading.cpp channel.cpp measurement.cpp line_sampler.cpp DEPS core)
+rftaxis_module(radio SOURCES path_loss.cpp walls.cpp shadowing.cpp fading.cpp channel.cpp measurement.cpp DEPS core)
 # The vectorised field kernels call std::sqrt; errno is never read, and without -fno-math-errno GCC
 # keeps a branch to set it, which stops the loops from vectorising. Results are unchanged
 # (sqrt is correctly rounded either way).
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
-  set_source_files_properties(line_sampler.cpp fading.cpp shadowing.cpp PROPERTIES COMPILE_OPTIONS -fno-math-errno)
+  set_source_files_properties(fading.cpp shadowing.cpp PROPERTIES COMPILE_OPTIONS -fno-math-errno)
 endif()

@@ -15,7 +15,8 @@ void require(bool ok, const char* field, const std::string& why, double value) {
 }  // namespace
 
 double LogDistancePathLoss::loss_db(double distance_m) const {
-  if (distance_m <= reference_distance_m) return reference_loss_db;
+  if (near_field == NearField::kContinued) distance_m = std::max(distance_m, min_distance_m);
+  else if (distance_m <= reference_distance_m) return reference_loss_db;
   return reference_loss_db + 10.0 * exponent * std::log10(distance_m / reference_distance_m);
 }
 
@@ -23,6 +24,8 @@ void LogDistancePathLoss::validate() const {
   require(std::isfinite(exponent) && exponent > 0.0, "exponent", "must be > 0", exponent);
   require(std::isfinite(reference_distance_m) && reference_distance_m > 0.0, "reference_distance_m",
           "must be > 0", reference_distance_m);
+  require(std::isfinite(min_distance_m) && min_distance_m > 0.0 && min_distance_m <= reference_distance_m,
+          "min_distance_m", "must be in (0, reference_distance_m]", min_distance_m);
   require(std::isfinite(reference_loss_db), "reference_loss_db", "must be finite", reference_loss_db);
 }
 

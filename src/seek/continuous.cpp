@@ -189,7 +189,7 @@ ContinuousResult run_continuous(const Objective& objective, const ContinuousOpti
   auto accept = [&](std::span<const optim::PlaneSample> heard) {
     if (o.fit_peak) {
       PeakFitOptions fo;
-      fo.reference_distance_m = o.reference_distance_m;
+      fo.core_radii_m = o.peak_core_radii_m;
       fo.radius_m = 4.0 * o.prominence_radius_m / 3.0;
       if (const auto fit = fit_log_distance_peak(heard, candidate, fo)) candidate = fit->position;
     }

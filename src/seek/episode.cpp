@@ -1,6 +1,7 @@
 #include "rftaxis/seek/episode.hpp"
 
 #include <cmath>
+#include <limits>
 
 #include "rftaxis/core/error.hpp"
 #include "rftaxis/optim/stochastic_approximation.hpp"
@@ -14,6 +15,8 @@ void EpisodeOptions::validate() const {
   if (packets_per_probe < 1) throw Error("taxis.packets_per_probe: must be >= 1");
   if (!(packet_rate_hz > 0.0)) throw Error("radio.packet_rate_hz: must be > 0");
   if (!(speed_mps > 0.0)) throw Error("robot.speed_mps: must be > 0");
+  if (noise_packets < 2) throw Error("taxis.gains.noise_packets: must be >= 2");
+  if (!(min_noise_sigma_db > 0.0)) throw Error("taxis.gains.min_noise_sigma_db: must be > 0");
   chemotaxis.validate();
 }
 
@@ -49,6 +52,22 @@ class LegRunner {
     const double gap = 1.0 / options_.packet_rate_hz;
     append_observations(objective_, readings_, index, gap,
                         [&](double t) { return Eigen::VectorXd(drive_.odometry_at(t) - iterate); }, out);
+  }
+
+  /// Stands at `where` until `packets` observations of the objective are heard (or 4x their
+  /// time has passed); returns their sample standard deviation (0 with fewer than 2). Standing
+  /// still the fading is frozen: this is the receiver's noise, not the spatial scatter.
+  double standing_noise_sd(int packets, const VecN& where) {
+    std::vector<optim::Observation> heard;
+    const optim::ProbeLeg stand{Eigen::VectorXd::Zero(where.size()), Eigen::VectorXd::Zero(where.size()), false,
+                                packets};
+    for (int tries = 0; tries < 4 && static_cast<int>(heard.size()) < packets; ++tries) run_leg(stand, 0, where, heard);
+    if (heard.size() < 2) return 0.0;
+    double mean = 0.0, ss = 0.0;
+    for (const auto& h : heard) mean += h.value;
+    mean /= static_cast<double>(heard.size());
+    for (const auto& h : heard) ss += (h.value - mean) * (h.value - mean);
+    return std::sqrt(ss / static_cast<double>(heard.size() - 1));
   }
 
   void drain() {
@@ -95,12 +114,17 @@ EpisodeSummary run_sa(const Objective& objective, const EpisodeOptions& o, robot
   sa_options.average_iterates = o.average_iterates;
   sa_options.iterations = o.iterations;
   sa_options.max_consecutive_holds = o.max_consecutive_holds;
+  sa_options.stop_window = o.stop_window;
+  sa_options.stop_drift_ratio = o.stop_drift_ratio;
   // A sweep of length 2h at speed v hears about 2h v^-1 rate packets; the plan's hint only.
   const double sweep_packets = 2 * o.gains.h * o.packet_rate_hz / o.speed_mps;
   optim::Estimator estimator = make_estimator(o, sweep_packets);
   std::vector<optim::Observation> obs;
 
+  double noise_sigma_db = std::numeric_limits<double>::quiet_NaN();
   if (o.calibrate_gains) {
+    // The robot's own noise: the sample s.d. of the objective over packets heard standing still.
+    noise_sigma_db = std::max(legs.standing_noise_sd(o.noise_packets, start), o.min_noise_sigma_db);
     // Spall (1998): |g0| from a few estimates at x0 with the provisional h, then the recipe.
     std::vector<optim::GradientEstimate> g0;
     for (int i = 0; i < 2; ++i) {
@@ -112,7 +136,7 @@ EpisodeSummary run_sa(const Objective& objective, const EpisodeOptions& o, robot
     legs.go_to(start);
     optim::GainCalibration c;
     c.iterations = o.iterations;
-    c.noise_sigma = o.noise_sigma_db;
+    c.noise_sigma = noise_sigma_db;
     try {
       c.gradient_magnitude = optim::gradient_magnitude(g0);
     } catch (const Error&) {
@@ -168,6 +192,8 @@ EpisodeSummary run_sa(const Objective& objective, const EpisodeOptions& o, robot
   out.estimate = o.average_iterates && averaged > 0 ? VecN(sum_x / averaged) : x;
   out.termination = sa.done() ? std::string(optim::to_string(sa.termination())) : "budget";
   out.gains_used = sa_options.gains;
+  out.arrived = sa.termination() == optim::Termination::kStalled;
+  out.noise_sigma_db = noise_sigma_db;
   return out;
 }
 

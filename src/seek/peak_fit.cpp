@@ -23,7 +23,7 @@ struct Trial {
 };
 
 // The normal equations of (c, n, b) for fixed weights: every entry but those of the log-distance
-// column L_j = -10 log10(max(|x_j - q|, d0) / d0) is independent of q, so they are summed once.
+// column L_j = -5 log10(|x_j - q|^2 + s^2) is independent of q and s, so they are summed once.
 struct Normal {
   Eigen::MatrixXd fixed;  // sum w z z' and, in its last column, sum w z y, z = (1, x - x0)
   double yy = 0.0;        // sum w y^2
@@ -44,9 +44,10 @@ Normal fixed_part(const std::vector<Sample>& s, const std::vector<double>& w) {
   return n;
 }
 
-// Weighted LS for beta = (c, n, b) with q fixed; cost = sum w r^2.
+// Weighted LS for beta = (c, n, b) with q and the core s fixed; cost = sum w r^2.
 Trial solve_at(const std::vector<Sample>& s, const std::vector<double>& w, const Normal& fixed, const VecN& q,
-               double d0) {
+               double core_m) {
+  const double core2 = core_m * core_m;
   const int p = static_cast<int>(q.size());
   const int m = 2 + p;
   double ll = 0.0, ly = 0.0;
@@ -54,7 +55,7 @@ Trial solve_at(const std::vector<Sample>& s, const std::vector<double>& w, const
   for (std::size_t j = 0; j < s.size(); ++j) {
     double r2 = 0.0;
     for (int i = 0; i < p; ++i) r2 += (s[j].offset[i] - q[i]) * (s[j].offset[i] - q[i]);
-    const double l = r2 > d0 * d0 ? -5.0 * std::log10(r2 / (d0 * d0)) : 0.0;
+    const double l = -5.0 * std::log10(r2 + core2);
     const double wl = w[j] * l;
     ll += wl * l;
     ly += wl * s[j].value;
@@ -84,24 +85,23 @@ Trial solve_at(const std::vector<Sample>& s, const std::vector<double>& w, const
   return t;
 }
 
-double residual(const Sample& s, const VecN& q, const Eigen::VectorXd& beta, double d0) {
+double residual(const Sample& s, const VecN& q, const Eigen::VectorXd& beta, double core_m) {
   const int p = static_cast<int>(q.size());
-  double model = beta[0] - beta[1] * 10.0 * std::log10(std::max((s.offset - q).norm(), d0) / d0);
+  double model = beta[0] - beta[1] * 5.0 * std::log10((s.offset - q).squaredNorm() + core_m * core_m);
   for (int i = 0; i < p; ++i) model += beta[2 + i] * s.offset[i];
   return s.value - model;
 }
 
-// Best q on the grid {centre + step * i}, |i_k| <= half, |q| <= limit.
+// Best q on the grid {centre + step * i}, |i_k| <= half, |q| <= limit, for core s.
 VecN search(const std::vector<Sample>& s, const std::vector<double>& w, const Normal& fixed, const VecN& centre,
-            double step, int half, double limit, double d0, Trial& best) {
+            double step, int half, double limit, double core_m, Trial& best, VecN best_q) {
   const int p = static_cast<int>(centre.size());
-  VecN best_q = centre;
   std::vector<int> idx(p, -half);
   for (;;) {
     VecN q = centre;
     for (int i = 0; i < p; ++i) q[i] += step * idx[i];
     if (q.norm() <= limit + 1e-12) {
-      const Trial t = solve_at(s, w, fixed, q, d0);
+      const Trial t = solve_at(s, w, fixed, q, core_m);
       if (t.cost < best.cost) best = t, best_q = q;
     }
     int i = 0;
@@ -115,8 +115,10 @@ VecN search(const std::vector<Sample>& s, const std::vector<double>& w, const No
 
 std::optional<PeakFit> fit_log_distance_peak(std::span<const optim::PlaneSample> samples, const VecN& x0,
                                              const PeakFitOptions& o) {
-  if (!(o.reference_distance_m > 0.0 && o.radius_m > 0.0 && o.search_radius_m > 0.0 && o.max_samples > 0))
-    throw Error("fit_log_distance_peak: reference distance, radii and sample cap must be > 0");
+  if (!(o.radius_m > 0.0 && o.search_radius_m > 0.0 && o.max_samples > 0) || o.core_radii_m.empty())
+    throw Error("fit_log_distance_peak: radii and sample cap must be > 0, and a core radius given");
+  for (const double core : o.core_radii_m)
+    if (!(core > 0.0 && std::isfinite(core))) throw Error("fit_log_distance_peak: core radii must be > 0");
   const int p = static_cast<int>(x0.size());
   std::vector<Sample> near;
   for (const auto& h : samples) {
@@ -130,23 +132,27 @@ std::optional<PeakFit> fit_log_distance_peak(std::span<const optim::PlaneSample>
     for (int i = 0; i < o.max_samples; ++i) thinned.push_back(near[i * near.size() / o.max_samples]);
     near.swap(thinned);
   }
-  const double d0 = o.reference_distance_m;
   std::vector<double> w(near.size(), 1.0);
   VecN q = VecN::Zero(p);
   Trial best;
-  double scale = 0.0;
+  double scale = 0.0, core = o.core_radii_m.front();
   for (int pass = 0; pass <= o.robust_iterations; ++pass) {
-    // Coarse to fine: 0.25 m over the whole ball, then 5 cm and 1 cm around the best.
+    // Coarse to fine: 0.25 m over the whole ball for every core radius, then 5 cm and 1 cm
+    // around the best with its core.
     best = Trial{};
     const Normal fixed = fixed_part(near, w);
     const double coarse = 0.25;
-    q = search(near, w, fixed, VecN::Zero(p), coarse, static_cast<int>(std::ceil(o.search_radius_m / coarse)),
-               o.search_radius_m, d0, best);
-    q = search(near, w, fixed, q, 0.05, 5, o.search_radius_m, d0, best);
-    q = search(near, w, fixed, q, 0.01, 5, o.search_radius_m, d0, best);
+    const int half = static_cast<int>(std::ceil(o.search_radius_m / coarse));
+    for (const double s : o.core_radii_m) {
+      const double before = best.cost;
+      q = search(near, w, fixed, VecN::Zero(p), coarse, half, o.search_radius_m, s, best, q);
+      if (best.cost < before) core = s;
+    }
+    q = search(near, w, fixed, q, 0.05, 5, o.search_radius_m, core, best, q);
+    q = search(near, w, fixed, q, 0.01, 5, o.search_radius_m, core, best, q);
     if (!std::isfinite(best.cost)) return std::nullopt;
     std::vector<double> r(near.size());
-    for (std::size_t j = 0; j < near.size(); ++j) r[j] = std::abs(residual(near[j], q, best.beta, d0));
+    for (std::size_t j = 0; j < near.size(); ++j) r[j] = std::abs(residual(near[j], q, best.beta, core));
     scale = optim::robust_scale(r);
     if (pass == o.robust_iterations || !(scale > 0.0)) break;
     optim::huber_weights(r, o.huber_k * scale, w);
@@ -159,6 +165,7 @@ std::optional<PeakFit> fit_log_distance_peak(std::span<const optim::PlaneSample>
   f.exponent = best.beta[1];
   f.tilt_db_per_m = best.beta.tail(p);
   f.residual_scale_db = scale;
+  f.core_m = core;
   f.samples = static_cast<int>(near.size());
   return f;
 }

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
@@ -11,6 +12,12 @@
 
 namespace rftaxis::experiment {
 namespace {
+
+// RFTAXIS_TEST_SEED overrides a statistical test's master seed (to check it on others than its own).
+std::uint64_t testing_seed(std::uint64_t fallback) {
+  const char* env = std::getenv("RFTAXIS_TEST_SEED");
+  return env ? std::strtoull(env, nullptr, 10) : fallback;
+}
 
 Scenario room(const std::vector<Override>& overrides) {
   return load_scenario(std::filesystem::path(RFTAXIS_SOURCE_DIR) / "tests/data/scenarios/multipath_room.yaml",
@@ -141,25 +148,47 @@ TEST(TaxisExperiment, ContinuousPeakCheckEscapesLocalPeaks) {
       << "false arrivals " << f1 << " with the check, " << f0 << " without";
 }
 
-// Issue 6, the estimate: the orbit's centroid sits on the up-slope edge of the flat top the
-// log-distance law has inside d0 = 1 m (the shadowing tilt puts it there), so about half its
-// estimates miss the node by more than half the 1 m success radius. Fitting the law itself to what
-// was heard around the peak (seek::fit_log_distance_peak) removes that bias: the same episodes
-// (the same paths up to the accepted peak: the fit changes only what is reported and where the
-// robot stops) put more estimates within r/2, by 3 binomial
-// s.e., and at least the issue's 95 %.
+// The estimate: the orbit's centroid sits on the up-slope edge of the flat part of the field
+// near the node (here ns-3's flat top inside d0 = 1 m; the shadowing tilt puts the orbit there).
+// Fitting a log-distance law with the robot's own soft-core model (never the world's d0) to what
+// was heard around the peak (seek::fit_log_distance_peak) removes that bias. The fit changes only
+// what is reported, so the two runs are paired episode by episode, and McNemar's test applies: of
+// the episodes where exactly one estimate lies within r/2, the fit's must exceed the centroid's by 3
+// s.d. of Bin(b + c, 1/2). The design target (95 % within r/2) is checked as a binomial test: the
+// misses must not exceed the 99 % quantile of Bin(n, 0.05).
 TEST(TaxisExperiment, ContinuousPeakFitPutsTheEstimateOnTheNode) {
   auto office = [](const std::string& fit) {
     return load_scenario(std::filesystem::path(RFTAXIS_SOURCE_DIR) / "examples/office.yaml",
                          {{"taxis.algorithm", "continuous"}, {"taxis.continuous.fit_peak", fit}});
   };
-  const std::uint64_t n = 60;
-  const auto fitted = run(office("true"), n), centroid = run(office("false"), n);
-  EXPECT_EQ(fitted.arrivals, centroid.arrivals);  // the same episodes up to the report
-  const double p1 = fitted.fraction(fitted.estimates_within_half), p0 = centroid.fraction(centroid.estimates_within_half);
-  EXPECT_GT(p1 - p0, 3 * std::sqrt(p1 * (1 - p1) / n + p0 * (1 - p0) / n)) << "fit " << p1 << ", centroid " << p0;
-  EXPECT_GE(p1, 0.95);
-  EXPECT_LT(fitted.estimate_error_m.median(), centroid.estimate_error_m.median());
+  const std::uint64_t n = 150;
+  auto within_half = [&](const Scenario& s) {
+    std::vector<bool> in;
+    MonteCarloOptions o;
+    o.runs = n;
+    o.seed = testing_seed(s.seed);
+    o.threads = 2;
+    o.on_result = [&](const EpisodeResult& r) { in.push_back(r.estimate_error_m <= 0.5 * r.success_radius_m); };
+    run_monte_carlo(s, o);
+    return in;
+  };
+  const auto fitted = within_half(office("true")), centroid = within_half(office("false"));
+  int b = 0, c = 0, misses = 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    b += fitted[k] && !centroid[k];
+    c += !fitted[k] && centroid[k];
+    misses += !fitted[k];
+  }
+  EXPECT_GT(b - c, 3.0 * std::sqrt(static_cast<double>(b + c))) << "fit only " << b << ", centroid only " << c;
+  // 99 % quantile of Bin(n, 0.05): the smallest m with P(X <= m) >= 0.99.
+  double cdf = 0.0, pmf = std::pow(0.95, static_cast<double>(n));
+  int quantile = 0;
+  for (; quantile <= static_cast<int>(n); ++quantile) {
+    cdf += pmf;
+    if (cdf >= 0.99) break;
+    pmf *= (static_cast<double>(n) - quantile) / (quantile + 1.0) * (0.05 / 0.95);
+  }
+  EXPECT_LE(misses, quantile) << misses << " of " << n << " estimates farther than r/2";
 }
 
 TEST(Quantiles, ExactMedianAndInfinity) {

@@ -29,7 +29,7 @@ struct EpisodeResult {
   long packets = 0;             ///< packets the algorithm consumed
   double time_s = 0.0;
   int iterations = 0, holds = 0;
-  bool arrived = false;          ///< continuous: the robot declared arrival
+  bool arrived = false;          ///< the robot declared it is there (continuous: arrival; SA: stopping rule)
   double uncertainty_m = 0.0;    ///< continuous: its uncertainty radius
   int rejected_peaks = 0;        ///< continuous: peaks its check rejected (escapes)
   /// Noise-free steepest ascent of the large-scale field from the start reaches the optimum (the
@@ -39,6 +39,12 @@ struct EpisodeResult {
   std::string termination;
   double path_ratio() const { return straight_m > 0 ? path_length_m / straight_m : 0.0; }
   double reach_ratio() const { return straight_m > 0 ? reach_path_m / straight_m : 0.0; }
+  /// The reach ratio of a pass the robot itself noticed: its whole path over the straight distance
+  /// when it declared it was there (continuous: arrival; SA: the stopping rule) and was right
+  /// (success); inf otherwise (it never noticed, or was wrong).
+  double noticed_reach_ratio() const {
+    return arrived && success ? path_ratio() : std::numeric_limits<double>::infinity();
+  }
   /// The reach ratio of a perfect gradient follower in this world (inf where it is trapped).
   double ascent_reach_ratio() const { return straight_m > 0 ? ascent_reach_path_m / straight_m : 0.0; }
 };
@@ -68,7 +74,10 @@ struct Trace {
 
 /// The seed of episode `index` under master seed `seed`.
 std::uint64_t episode_seed(std::uint64_t master_seed, std::uint64_t index);
-/// The world (channel realisation) of episode `index`: what every algorithm sees there.
+/// The seed of one component's sub-stream (channel, motor, sensor, ...) in episode `index`.
+std::uint64_t episode_stream_seed(std::uint64_t master_seed, std::uint64_t index, Stream stream);
+/// The world (channel realisation) of episode `index`: what every algorithm sees there. Every
+/// figure, `field` output and episode of a seed and index comes from this one function.
 radio::Channel episode_channel(const Scenario& scenario, std::uint64_t master_seed, std::uint64_t index);
 /// The scenario's objective over that channel's node indices.
 seek::Objective make_objective(const Scenario& scenario, const radio::Channel& channel);
@@ -85,6 +94,7 @@ struct MonteCarloSummary {
   std::uint64_t ascent_reaches = 0;         ///< worlds where a perfect local ascent reaches the optimum
   double fraction(std::uint64_t n) const { return runs ? static_cast<double>(n) / static_cast<double>(runs) : 0.0; }
   Quantiles final_error_m, estimate_error_m, path_length_m, path_ratio, reach_ratio, packets, time_s;
+  Quantiles noticed_reach_ratio;  ///< EpisodeResult::noticed_reach_ratio
   Quantiles ascent_reach_ratio;  ///< of the noise-free steepest ascent (inf where trapped)
   double success_rate() const { return runs ? static_cast<double>(successes) / static_cast<double>(runs) : 0.0; }
   void add(const EpisodeResult& r);

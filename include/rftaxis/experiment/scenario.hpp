@@ -56,6 +56,8 @@ struct ContinuousSpec {
   double escape_m = 8.0;  ///< straight leg after a rejected peak
   /// seek: the estimate is the log-distance fit around the accepted peak (false: the orbit's centroid)
   bool fit_peak = true;
+  /// The peak fit's near-field core radii [m]: the robot's own assumption (seek::PeakFitOptions).
+  std::vector<double> peak_core_radii_m = {0.25, 0.5, 1.0, 2.0};
 };
 
 struct TaxisSpec {
@@ -71,6 +73,10 @@ struct TaxisSpec {
   bool average_iterates = false;
   double time_budget_s = 0.0;      ///< 0 = none.
   double distance_budget_m = 0.0;  ///< 0 = none.
+  /// SA stopping rule (fdsa/spsa/rdsa): stop when the last stop_window steps drifted less than
+  /// stop_drift_ratio of their path (optim::SaOptions). 0 = run all iterations.
+  int stop_window = 0;
+  double stop_drift_ratio = 0.5;
   ChemotaxisSpec chemotaxis;
   ContinuousSpec continuous;
   std::vector<std::string> ignored;  ///< Keys given that this algorithm does not use (noted on stderr).

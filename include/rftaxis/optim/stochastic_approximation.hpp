@@ -17,6 +17,7 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace rftaxis::optim {
 
@@ -24,6 +25,7 @@ enum class Termination {
   kRunning,         ///< neither limit reached yet
   kIterationLimit,  ///< k reached Options::iterations
   kTooManyHolds,    ///< Options::max_consecutive_holds holds in a row
+  kStalled,         ///< the iterates stopped drifting (Options::stop_window, stop_drift_ratio)
 };
 std::string_view to_string(Termination t);
 
@@ -42,6 +44,14 @@ struct SaOptions {
   int iterations = 100;
   /// Stop after this many holds in a row (a silent node). Default 50.
   int max_consecutive_holds = 50;
+  /// The stopping rule a robot can apply to its own iterates (0 = off): after m = stop_window
+  /// accepted steps, stop when the net displacement |x_k - x_{k-m}| is below stop_drift_ratio
+  /// times the path of those m steps. A climb moves straight (ratio ~1); once the gradient
+  /// estimates are noise the steps point anywhere and the ratio falls to that of a random walk,
+  /// E|S_m| / (m l) = sqrt(pi / m) / 2 in 2D (0.28 for m = 10), and a walk of m isotropic steps of
+  /// equal length exceeds 0.5 m l with probability exp(-(0.5 m)^2 / m) = 0.08 for m = 10.
+  int stop_window = 0;
+  double stop_drift_ratio = 0.5;
   /// Throws rftaxis::Error naming the field and the value.
   void validate() const;
 };
@@ -105,6 +115,9 @@ class StochasticApproximation {
   std::optional<ProbePlan> pending_;
   int k_ = 0;
   int consecutive_holds_ = 0;
+  std::vector<Eigen::VectorXd> recent_x_;  ///< x_{k-m}..x_k (stop rule; a ring of m + 1)
+  std::vector<double> recent_step_;        ///< |x_{j+1} - x_j| of the last m steps (ring)
+  bool stalled_ = false;
   Summary summary_;
 };
 

@@ -10,8 +10,7 @@
 // sin(k|d|)/(k|d|) in 3D (first zero 0.383 lambda in 2D, 0.5 lambda in 3D); |E| Rayleigh for K = 0.
 // Evaluation: field() sums the waves with fast_sincos (radio/fast_math.hpp, ~1 ulp per term) in a
 // loop the compiler vectorises, in four fixed lanes; it agrees with field_reference() (libm sin/cos,
-// one running sum) to ~1e-15 relative in |E|^2. Along a straight line, FadingLineSampler
-// (radio/line_sampler.hpp) updates the phasors by one complex multiply per wave and step.
+// one running sum) to ~1e-15 relative in |E|^2.
 #include <complex>
 #include <cstddef>
 #include <span>

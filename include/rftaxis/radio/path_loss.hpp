@@ -9,13 +9,20 @@ namespace rftaxis::radio {
 
 /// Log-distance path loss (Rappaport, "Wireless Communications", eq. 4.68):
 ///   L(d) = L0 + 10 * gamma * log10(d / d0)     for d > d0,
-///   L(d) = L0                                  for d <= d0 (including d -> 0), as ns-3 does:
-/// the model is only valid in the far field beyond d0, and clamping keeps the received power
-/// finite and continuous at the transmitter.
+/// and inside d0 one of two near-field shapes (`near_field`):
+///   kFlat (default):  L(d) = L0 for d <= d0 (including d -> 0), as ns-3's LogDistance does. The
+///     flat top is a modelling convenience, not physics: the law is only claimed valid beyond d0,
+///     and clamping keeps the power finite and continuous at the transmitter.
+///   kContinued:  the law goes on below d0 down to min_distance_m, L(d) = L(max(d, d_min)), a
+///     sharp peak as a real antenna pair shows it (the power still rises as d^-gamma inside d0;
+///     d_min stands in for the antennas' size and height offset, below which no robot gets).
 struct LogDistancePathLoss {
+  enum class NearField { kFlat, kContinued };
   double exponent = 3.0;              ///< gamma (n): 2 free space, 2.7-3.5 indoor, 4-6 obstructed.
   double reference_distance_m = 1.0;  ///< d0 [m].
   double reference_loss_db = 46.6777; ///< L0 [dB] at d0 (ns-3 default: Friis at 1 m, 5.15 GHz).
+  NearField near_field = NearField::kFlat;
+  double min_distance_m = 0.1;        ///< d_min [m] of kContinued (0 < d_min <= d0).
 
   double loss_db(double distance_m) const;
   void validate() const;  ///< Throws rftaxis::Error naming the field if a value is impossible.

@@ -18,8 +18,7 @@
 //   C(d) = sigma^2 (e^{-|d|/d_c} - T(d)) / (1 - P),   T(d) = E[cos(k.d); |k| d_c > R],
 // which the tests evaluate by quadrature; min_scale_m = 0 gives Gudmundson's model exactly.
 // Evaluation: value_db() uses fast_sincos (radio/fast_math.hpp, ~1 ulp) in a vectorised loop with
-// four fixed lanes (~1e-15 dB from value_db_reference()); ShadowingLineSampler
-// (radio/line_sampler.hpp) updates the cosines incrementally along a straight line.
+// four fixed lanes (~1e-15 dB from value_db_reference()).
 #include <cstddef>
 #include <span>
 #include <vector>

@@ -52,7 +52,8 @@ struct ContinuousOptions {
   /// Seek: report the node position fitted by the log-distance law to the samples heard around
   /// the accepted peak (seek::fit_log_distance_peak) instead of the orbit's centroid.
   bool fit_peak = false;
-  double reference_distance_m = 1.0;  ///< d0 of the fitted law (the robot's radio model)
+  /// The fitted law's candidate core radii s [m] (the robot's near-field assumption, PeakFitOptions).
+  std::vector<double> peak_core_radii_m = PeakFitOptions{}.core_radii_m;
   double max_path_m = 400.0;         ///< give up after this much path
   double time_budget_s = 0.0;        ///< 0 = none
   void validate() const;

@@ -28,7 +28,12 @@ struct EpisodeOptions {
   optim::GainSchedule gains;        ///< a, A, alpha, h, gamma
   bool calibrate_gains = false;     ///< Spall's calibration at the start (replaces a, A, h)
   double first_step_m = 1.0;        ///< calibration: desired first step
-  double noise_sigma_db = 2.0;      ///< calibration: the card's RSSI noise (its data sheet / a survey)
+  /// Calibration: packets the robot listens to, standing still at its start, to estimate the
+  /// noise of one measurement of the objective itself (its sample standard deviation).
+  int noise_packets = 30;
+  /// Calibration: the estimate is never taken below this [dB] (a 1 dB reporting step alone
+  /// contributes 1/sqrt(12) = 0.29 dB once the robot moves; 30 packets give sigma within ~13 %).
+  double min_noise_sigma_db = 0.5;
   double wavelength_m = 0.125;      ///< calibration: lower bound of h for a sweep (> lambda / 2)
   double max_step_m = 2.0;
   int iterations = 60;
@@ -42,6 +47,8 @@ struct EpisodeOptions {
   optim::ChemotaxisOptions chemotaxis;
   int chemotaxis_packets = 5;
   int max_consecutive_holds = 50;
+  int stop_window = 0;              ///< SA stopping rule on the robot's own iterates (0 = off; SaOptions)
+  double stop_drift_ratio = 0.5;
   ContinuousOptions continuous;
   void validate() const;
 };
@@ -54,7 +61,8 @@ struct EpisodeSummary {
   VecN estimate;          ///< reported optimum in the odometry frame (iterate, or its average)
   std::string termination;
   optim::GainSchedule gains_used;
-  bool arrived = false;       ///< continuous: declared arrival
+  double noise_sigma_db = 0;  ///< calibration: the noise the robot estimated standing at its start (NaN: none)
+  bool arrived = false;       ///< the robot declared it is there (continuous: arrival; SA: stopping rule)
   double uncertainty_m = 0;   ///< continuous: radius of the estimate
   int rejected_peaks = 0;     ///< continuous: peaks its check rejected
 };

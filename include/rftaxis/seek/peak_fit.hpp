@@ -1,17 +1,23 @@
 #pragma once
-// Where exactly is the node? (issue 6, docs/continuous.md "The estimate"). Once the robot has
-// orbited a peak it has heard hundreds of packets within a few metres of it. Their centroid is a
-// poor estimate: inside the reference distance d0 the log-distance law is flat, and the tilt of
-// the shadowing pushes the orbit to the up-slope edge of that flat top. This fits the law itself,
-// with the tilt as a nuisance term, to every sample within `radius_m` of the orbit centre:
-//   y_j = c - 10 n log10(max(|x_j - q|, d0) / d0) + b . (x_j - x0) + e_j
-// (level c, exponent n, tilt b: linear given the node position q; q by a coarse-to-fine search of
-// the ball of `search_radius_m` around x0, the whole fit repeated with Huber weights, k = 1.345 on
-// 1.4826 MAD, so the deep nulls of multipath fading do not pull it). A shift of q changes the
-// model on a ring of radius r by a first harmonic of amplitude ~ 10 n / (ln 10 r), a tilt by one
-// of amplitude |b| r: samples spread over 0.5..5 m tell them apart.
+// Where exactly is the node? (docs/continuous.md "The estimate"). Once the robot has orbited a peak
+// it has heard hundreds of packets within a few metres of it. Their centroid is a poor estimate:
+// near the node the field flattens (a real near field, or a model's flat top inside d0), and the
+// tilt of the shadowing pushes the orbit to the up-slope edge of the flat part. This fits a
+// log-distance law with a soft core, the tilt as a nuisance term, to every sample within
+// `radius_m` of the orbit centre:
+//   y_j = c - 5 n log10(|x_j - q|^2 + s^2) + b . (x_j - x0) + e_j
+// (level c, exponent n, tilt b: linear given the node position q and the core s). The core is
+// the robot's own assumption, not the world's: the law of a node whose antenna sits s away from
+// the robot's plane (height offset, antenna size), which also follows a flat top of radius ~s and
+// a law continued to the node (small s). s is profiled over `core_radii_m` (the best fit wins), q
+// by a coarse-to-fine search of the ball of `search_radius_m` around x0, the whole fit repeated
+// with Huber weights, k = 1.345 on 1.4826 MAD, so the deep nulls of multipath fading do not pull
+// it. A shift of q changes the model on a ring of radius r by a first harmonic of amplitude
+// ~ 10 n r / (ln 10 (r^2 + s^2)), a tilt by one of amplitude |b| r: samples spread over 0.5..5 m
+// tell them apart.
 #include <optional>
 #include <span>
+#include <vector>
 
 #include "rftaxis/core/vec.hpp"
 #include "rftaxis/optim/plane_fit.hpp"
@@ -19,7 +25,8 @@
 namespace rftaxis::seek {
 
 struct PeakFitOptions {
-  double reference_distance_m = 1.0;  ///< d0 of the model: the law is flat inside it
+  /// Candidate core radii s [m] of the model (the robot's near-field assumption; scenario-free).
+  std::vector<double> core_radii_m = {0.25, 0.5, 1.0, 2.0};
   double radius_m = 5.0;              ///< samples farther than this from x0 are not used
   double search_radius_m = 1.5;       ///< q is sought within this of x0
   int robust_iterations = 3;          ///< Huber reweighting passes after the plain LS one
@@ -33,6 +40,7 @@ struct PeakFit {
   double exponent = 0.0;    ///< n
   VecN tilt_db_per_m;       ///< b
   double residual_scale_db = 0.0;  ///< robust sigma of the residuals
+  double core_m = 0.0;             ///< s: the core radius that fitted best
   int samples = 0;
 };
 
