@@ -13,12 +13,6 @@ inline double wavelength_m(double frequency_hz) { return kSpeedOfLightMps / freq
 
 /// Power ratio -> dB.
 inline double ratio_to_db(double ratio) { return 10.0 * std::log10(ratio); }
-/// dB -> power ratio.
-inline double db_to_ratio(double db) { return std::pow(10.0, db / 10.0); }
-/// dBm -> milliwatts.
-inline double dbm_to_mw(double dbm) { return db_to_ratio(dbm); }
-/// Milliwatts -> dBm.
-inline double mw_to_dbm(double mw) { return ratio_to_db(mw); }
 
 inline constexpr double kPi = std::numbers::pi;
 

@@ -42,7 +42,6 @@ struct MacHeader {
 
   bool to_ds() const { return (frame_control & 0x0100U) != 0; }
   bool from_ds() const { return (frame_control & 0x0200U) != 0; }
-  bool is_protected() const { return (frame_control & 0x4000U) != 0; }
   /// type * 16 + subtype: Wireshark's wlan.fc.type_subtype for types 0..2.
   std::uint16_t type_subtype() const { return static_cast<std::uint16_t>(type << 4U | subtype); }
 };
