@@ -27,7 +27,10 @@ Moments repeat_fit(const PlaneFitOptions& options, int reps, const std::vector<E
     for (std::size_t j = 0; j < design.size(); ++j)
       samples[j] = {design[j], 3.0 + g.dot(design[j]) + sigma * rng.normal()};
     const auto fit = fit_plane(samples, options);
-    EXPECT_TRUE(fit.has_value());
+    if (!fit.has_value()) {  // ASSERT_* cannot return a value: fail and stop here instead
+      ADD_FAILURE() << "fit_plane gave no fit on repetition " << r;
+      return {};
+    }
     fits.push_back(fit->gradient);
   }
   Moments m;

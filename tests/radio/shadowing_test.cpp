@@ -107,9 +107,16 @@ TEST(Shadowing, DeterministicInSpaceAndSeed) {
   const auto b = CorrelatedShadowing::realize(spec, 2, r2);
   const auto c = CorrelatedShadowing::realize(spec, 2, r3);
   const Vec3 x(3.3, 4.4, 0);
-  EXPECT_EQ(a.value_db(x), a.value_db(x));
-  EXPECT_EQ(a.value_db(x), b.value_db(x));
-  EXPECT_NE(a.value_db(x), c.value_db(x));
+  // In space: the value at x is a function of x alone, whatever was asked for before (no hidden
+  // state between evaluations) and in a copy of the realisation.
+  const double first = a.value_db(x);
+  for (double t = 0; t < 10; t += 0.7) (void)a.value_db(Vec3(t, 10 - t, 0));
+  EXPECT_EQ(a.value_db(x), first);
+  const CorrelatedShadowing copy = a;
+  EXPECT_EQ(copy.value_db(x), first);
+  // In seed: the same seed gives the same field, another seed another one.
+  EXPECT_EQ(b.value_db(x), first);
+  EXPECT_NE(c.value_db(x), first);
 }
 
 TEST(Shadowing, NoShadowingIsZero) {
