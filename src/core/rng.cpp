@@ -68,8 +68,6 @@ double Rng::normal() {
 
 double Rng::normal(double mean, double sigma) { return mean + sigma * normal(); }
 
-bool Rng::bernoulli(double p) { return uniform() < p; }
-
 double Rng::rademacher() { return ((*this)() >> 63) != 0 ? 1.0 : -1.0; }
 
 std::uint64_t Rng::below(std::uint64_t n) {

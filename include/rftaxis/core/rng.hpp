@@ -45,7 +45,6 @@ class Rng {
   double uniform(double lo, double hi);    ///< U[lo, hi).
   double normal();                         ///< N(0, 1), Box-Muller (no cached state).
   double normal(double mean, double sigma);
-  bool bernoulli(double p);                ///< true with probability p.
   double rademacher();                     ///< +1 or -1 with probability 1/2 each.
   std::uint64_t below(std::uint64_t n);    ///< Uniform integer in [0, n), n > 0 (Lemire).
 
