@@ -7,6 +7,8 @@
 
 #include "bench_quartic.hpp"
 #include "rftaxis/experiment/monte_carlo.hpp"
+#include "rftaxis/experiment/sa_rate.hpp"
+#include "rftaxis/experiment/statistics.hpp"
 #include "rftaxis/optim/convergence.hpp"
 #include "rftaxis/optim/run.hpp"
 #include "rftaxis/optim/test_problems.hpp"
@@ -40,18 +42,6 @@ struct PathLossField {
   double k() const { return 10.0 * model.exponent / std::numbers::ln10; }
 };
 
-struct Moments {
-  double mean = 0, var = 0;
-};
-Moments moments(const std::vector<double>& v) {
-  Moments m;
-  for (double x : v) m.mean += x;
-  m.mean /= static_cast<double>(v.size());
-  for (double x : v) m.var += (x - m.mean) * (x - m.mean);
-  m.var /= static_cast<double>(v.size() - 1);
-  return m;
-}
-
 // R central-difference estimates at x with half-length h and n packets per point.
 std::vector<Eigen::VectorXd> cd_estimates(const PathLossField& f, const Eigen::VectorXd& x, double h, int n, int reps,
                                           std::uint64_t seed) {
@@ -78,7 +68,7 @@ Claim variance_claim(const PathLossField& f, int reps) {
   for (int i = 0; i < 2; ++i) {
     std::vector<double> c;
     for (const auto& e : g) c.push_back(e(i));
-    const double v = moments(c).var;
+    const double v = experiment::sample_moments(c).variance;
     pass = pass && std::abs(v - theory) <= 4 * se;
     measured += fmt(i == 0 ? "var g_x = %.3f" : ", var g_y = %.3f", v);
   }
@@ -133,8 +123,8 @@ Claim snr_claim(const PathLossField& f, int reps) {
     const auto g = cd_estimates(f, Eigen::Vector2d(d, 0.0), h, n, reps, 202);
     std::vector<double> diff;
     for (const auto& e : g) diff.push_back(-2 * h * e(0));  // the field falls along +x
-    const Moments m = moments(diff);
-    const double snr = m.mean / std::sqrt(m.var);
+    const experiment::SampleMoments m = experiment::sample_moments(diff);
+    const double snr = m.mean / std::sqrt(m.variance);
     const double predicted = h * f1 * std::sqrt(2.0 * n) / f.sigma_db;
     const double se = std::sqrt((1 + snr * snr / 2) / reps);
     // 2 h f' is the first term of f(d-h) - f(d+h); the exact difference differs by O(h^3).
@@ -150,70 +140,25 @@ Claim snr_claim(const PathLossField& f, int reps) {
           fmt("same field, |f'| = %.2f dB/m at 5 m, n = 5, R = %.0f, seed 202", f1, reps)};
 }
 
-// Slope of log RMS error vs log k on the noisy quadratic (p = 2, lambda = 1, sigma = 1, n = 1).
+// Slope of log RMS error vs log k on the noisy quadratic (p = 2, lambda = 1, sigma = 1, n = 1):
+// experiment::measure_sa_rate (shared with tests/optim/sa_rate_test.cpp) gives the slope of
+// log MSE; the RMS error's slope is half of it, and so is its jackknife s.e.
 Claim rate_claim(double alpha, double gamma, double a, double big_a, int runs, int iterations) {
-  const int p = 2;
-  optim::NoisyQuadratic q{Eigen::VectorXd::Zero(p), 1.0, 0.0, 1.0};
-  optim::SaOptions o;
-  o.gains = optim::GainSchedule{a, big_a, alpha, 1.0, gamma};
-  o.iterations = iterations;
-  o.max_consecutive_holds = 1000000;
-  o.min_packets = 1;
-  const Eigen::VectorXd x0 = Eigen::VectorXd::Constant(p, 2.0);
+  experiment::SaRateOptions r;
+  r.sa.gains = optim::GainSchedule{a, big_a, alpha, 1.0, gamma};
+  r.sa.iterations = iterations;
+  r.sa.max_consecutive_holds = 1000000;
+  r.sa.min_packets = 1;
+  r.x0 = Eigen::VectorXd::Constant(2, 2.0);
   // Checkpoints log-spaced over [iterations/10, iterations].
-  std::vector<int> ks;
   for (int i = 0; i <= 10; ++i)
-    ks.push_back(static_cast<int>(std::lround(iterations / 10.0 * std::pow(10.0, i / 10.0))));
-  const int groups = 20;
-  std::vector<std::vector<double>> sq(groups, std::vector<double>(ks.size(), 0.0));
-  std::vector<int> per_group(groups, 0);
-  for (int r = 0; r < runs; ++r) {
-    Rng rng(derive_seed(606, static_cast<std::uint64_t>(r)));
-    std::size_t next = 0;
-    auto& row = sq[static_cast<std::size_t>(r % groups)];
-    optim::run(q, x0, o, optim::CentralDifference{1}, rng, [&](const optim::Step&, const optim::StochasticApproximation& sa) {
-      while (next < ks.size() && sa.k() == ks[next]) row[next++] += sa.iterate().squaredNorm();
-    });
-    ++per_group[static_cast<std::size_t>(r % groups)];
-  }
-  auto slope = [&](const std::vector<double>& mse) {  // LS slope of 0.5 log mse on log k
-    double sx = 0, sy = 0, sxx = 0, sxy = 0;
-    const double m = static_cast<double>(ks.size());
-    for (std::size_t i = 0; i < ks.size(); ++i) {
-      const double lx = std::log(ks[i]), ly = 0.5 * std::log(mse[i]);
-      sx += lx, sy += ly, sxx += lx * lx, sxy += lx * ly;
-    }
-    return (m * sxy - sx * sy) / (m * sxx - sx * sx);
-  };
-  auto pooled = [&](int skip) {
-    std::vector<double> mse(ks.size(), 0.0);
-    int count = 0;
-    for (int g = 0; g < groups; ++g) {
-      if (g == skip) continue;
-      for (std::size_t i = 0; i < ks.size(); ++i) mse[i] += sq[g][i];
-      count += per_group[g];
-    }
-    for (double& v : mse) v /= count;
-    return mse;
-  };
-  const double measured = slope(pooled(-1));
-  double jk_mean = 0;
-  std::vector<double> jk;
-  for (int g = 0; g < groups; ++g) jk.push_back(slope(pooled(g)));
-  for (double v : jk) jk_mean += v / groups;
-  double jk_var = 0;
-  for (double v : jk) jk_var += (v - jk_mean) * (v - jk_mean);
-  const double se = std::sqrt((groups - 1.0) / groups * jk_var);
-  // Exact second-moment recursion per component: E e_{k+1}^2 = (1 - a_k)^2 E e_k^2 + a_k^2 sigma^2/(2 h_k^2).
-  std::vector<double> exact(ks.size());
-  double m2 = 4.0;
-  std::size_t next = 0;
-  for (int k = 0; k < iterations && next < ks.size(); ++k) {
-    const double ak = o.gains.a_k(k), hk = o.gains.h_k(k);
-    m2 = (1 - ak) * (1 - ak) * m2 + ak * ak / (2 * hk * hk);
-    while (next < ks.size() && k + 1 == ks[next]) exact[next++] = p * m2;
-  }
-  const double exact_slope = slope(exact);
+    r.checkpoints.push_back(static_cast<int>(std::lround(iterations / 10.0 * std::pow(10.0, i / 10.0))));
+  r.runs = runs;
+  r.seed = 606;
+  r.jackknife_groups = 20;
+  const experiment::SaRateResult m = experiment::measure_sa_rate(r);
+  const double measured = m.slope / 2, se = m.slope_se / 2;
+  const double exact_slope = experiment::log_log_slope(r.checkpoints, experiment::exact_sa_mse(r)) / 2;
   const auto report = optim::check_convergence(alpha, gamma);
   const double target = -report.beta / 2;
   const double tol = std::abs(exact_slope - target) + 4 * se;
@@ -233,10 +178,6 @@ experiment::MonteCarloSummary monte_carlo(const experiment::Scenario& s, std::ui
   o.seed = s.seed;
   o.threads = threads;
   return experiment::run_monte_carlo(s, o);
-}
-double se_diff(const experiment::MonteCarloSummary& a, const experiment::MonteCarloSummary& b) {
-  const double p = a.success_rate(), q = b.success_rate();
-  return std::sqrt(p * (1 - p) / static_cast<double>(a.runs) + q * (1 - q) / static_cast<double>(b.runs) + 1e-12);
 }
 
 }  // namespace
@@ -267,7 +208,7 @@ std::vector<Claim> compute_claims(const ClaimsOptions& o) {
   const auto ground_cd = monte_carlo(room({{"taxis.estimator", "central_difference"}}), mc, o.threads);
   const auto ground_lf = monte_carlo(room({{"taxis.estimator", "linear_fit"}}), mc, o.threads);
   {
-    const double diff = ground_lf.success_rate() - ground_cd.success_rate(), se = se_diff(ground_lf, ground_cd);
+    const double diff = ground_lf.success_rate() - ground_cd.success_rate(), se = experiment::success_rate_se_difference(ground_lf, ground_cd);
     claims.push_back({"Ground robot in multipath: naive central differences fail, the linear fit over a sweep works",
                       "fading is a fixed bias at each probe point; a sweep of 2h >> lambda averages it: "
                       "success(LF) > success(CD) (paper: ~0.85 vs ~0.5)",
@@ -283,7 +224,7 @@ std::vector<Claim> compute_claims(const ClaimsOptions& o) {
                                                  {"robot.hover_jitter_m", "0.2"}};
   const auto flying_cd = monte_carlo(room(fly), mc, o.threads);
   {
-    const double diff = flying_cd.success_rate() - ground_cd.success_rate(), se = se_diff(flying_cd, ground_cd);
+    const double diff = flying_cd.success_rate() - ground_cd.success_rate(), se = experiment::success_rate_se_difference(flying_cd, ground_cd);
     const double se_p = std::sqrt(std::max(flying_cd.success_rate() * (1 - flying_cd.success_rate()), 0.01) /
                                   static_cast<double>(mc));
     const bool pass = diff > 3 * se && flying_cd.success_rate() >= 0.9 - 3 * se_p;

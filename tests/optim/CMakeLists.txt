@@ -8,4 +8,4 @@ rftaxis_test(optim_test
     chemotaxis_test.cpp
     spall_quartic_test.cpp
     plane_fit_test.cpp
-  LIBS rftaxis::optim)
+  LIBS rftaxis::optim rftaxis::experiment)

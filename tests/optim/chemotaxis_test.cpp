@@ -8,7 +8,7 @@
 #include <limits>
 #include <vector>
 
-#include "stats.hpp"
+#include "rftaxis/experiment/statistics.hpp"
 
 namespace rftaxis::optim {
 namespace {
@@ -46,16 +46,16 @@ TEST(Chemotaxis, ClimbsNoiselessConeFromAfar) {
   const int seeds = 200, blocks = 20, block = 10;
   const auto d = distances(o, false, seeds, blocks, block);
   for (int b = 1; b <= blocks; ++b) {
-    const double before = testing::moments(d[b - 1]).mean;
+    const double before = experiment::sample_moments(d[b - 1]).mean;
     if (before < 5.0 * o.run_length) break;
     std::vector<double> gain(seeds);
     for (int s = 0; s < seeds; ++s) gain[s] = d[b - 1][s] - d[b][s];
-    const auto g = testing::moments(gain);
+    const auto g = experiment::sample_moments(gain);
     EXPECT_GT(g.mean, 3.0 * g.se_mean) << "block " << b << ", mean distance " << before;
   }
-  const auto end = testing::moments(d[blocks]);
+  const auto end = experiment::sample_moments(d[blocks]);
   EXPECT_LT(end.mean + 3.0 * end.se_mean, 0.25 * 20.0);
-  const auto walk = testing::moments(distances(o, true, seeds, blocks, block)[blocks]);
+  const auto walk = experiment::sample_moments(distances(o, true, seeds, blocks, block)[blocks]);
   EXPECT_GT(walk.mean - 3.0 * walk.se_mean, 0.25 * 20.0);
 }
 

@@ -9,12 +9,12 @@
 #include <cmath>
 #include <vector>
 
-#include "stats.hpp"
+#include "rftaxis/experiment/statistics.hpp"
 
 namespace rftaxis::optim {
 namespace {
 
-using testing::moments;
+using experiment::sample_moments;
 
 constexpr double kSe = 4.0;  // standard errors allowed; two-sided P(|Z| > 4) = 6e-5 per check
 
@@ -55,7 +55,7 @@ TEST(CentralDifference, MeanAndVarianceMatchTheory) {
   const auto g = draw(est, f, h, reps, 11);
   const double var = f.sigma * f.sigma / (2.0 * n * h * h);
   for (int i = 0; i < 3; ++i) {
-    const auto m = moments(g[i]);
+    const auto m = sample_moments(g[i]);
     const double se_mean = std::sqrt(var / reps);
     const double se_var = var * std::sqrt(2.0 / (reps - 1));  // Gaussian s.e. of s^2
     EXPECT_NEAR(m.mean, f.c(i), kSe * se_mean) << "component " << i;
@@ -116,7 +116,7 @@ TEST(LinearFit, SlopeVarianceMatchesLeastSquaresTheory) {
   const double sdd = h * h * m * (m + 1.0) / (3.0 * (m - 1.0));
   const double var = f.sigma * f.sigma / sdd;
   for (int i = 0; i < 2; ++i) {
-    const auto mo = moments(g[i]);
+    const auto mo = sample_moments(g[i]);
     EXPECT_NEAR(mo.mean, f.c(i), kSe * std::sqrt(var / reps));
     EXPECT_NEAR(mo.variance, var, kSe * var * std::sqrt(2.0 / (reps - 1)));
   }
@@ -155,7 +155,7 @@ TEST(Spsa, UnbiasedWithDerivedVarianceOnLinear) {
   const auto g = draw(Spsa{n}, f, h, reps, 13);
   for (int i = 0; i < 4; ++i) {
     const double var = c.squaredNorm() - c(i) * c(i) + f.sigma * f.sigma / (2.0 * n * h * h);
-    const auto m = moments(g[i]);
+    const auto m = sample_moments(g[i]);
     EXPECT_NEAR(m.mean, c(i), kSe * std::sqrt(var / reps)) << i;
     EXPECT_NEAR(m.variance, var, kSe * m.se_var) << i;
   }
@@ -172,7 +172,7 @@ TEST(Rdsa, UnbiasedWithDerivedVarianceOnLinear) {
   for (int i = 0; i < 3; ++i) {
     const double var = p * (c.squaredNorm() + 2.0 * c(i) * c(i)) / (p + 2.0) - c(i) * c(i) +
                        p * f.sigma * f.sigma / (2.0 * n * h * h);
-    const auto m = moments(g[i]);
+    const auto m = sample_moments(g[i]);
     EXPECT_NEAR(m.mean, c(i), kSe * std::sqrt(var / reps)) << i;
     EXPECT_NEAR(m.variance, var, kSe * m.se_var) << i;
   }

@@ -17,9 +17,9 @@
 // We also check the sharper |slope_measured - slope_exact| <= 4 se_jack, that the horizon is
 // long enough for (*) to be near its asymptote (|slope_exact + beta| < 0.03, a check on this
 // test's design), and the level MSE_K against s_K within 4 standard errors.
+#include "rftaxis/experiment/sa_rate.hpp"
+#include "rftaxis/experiment/statistics.hpp"
 #include "rftaxis/optim/convergence.hpp"
-#include "rftaxis/optim/run.hpp"
-#include "rftaxis/optim/test_problems.hpp"
 
 #include <gtest/gtest.h>
 
@@ -28,8 +28,6 @@
 #include <ostream>
 #include <string>
 #include <vector>
-
-#include "stats.hpp"
 
 namespace rftaxis::optim {
 namespace {
@@ -46,54 +44,31 @@ constexpr int kSeeds = 400;
 constexpr int kIterations = 2000;
 constexpr double kSigma = 1.0, kLambda = 1.0, kH = 1.0;
 
-std::vector<int> tail_grid() {
-  std::vector<int> ks;
-  const int points = 25;
-  for (int j = 0; j < points; ++j) {
-    const double t = static_cast<double>(j) / (points - 1);
-    const int k = static_cast<int>(std::lround(std::pow(10.0, std::log10(kIterations / 10.0) + t)));
-    if (ks.empty() || k != ks.back()) ks.push_back(k);
-  }
-  return ks;
-}
-
-double fit(const std::vector<int>& ks, const std::vector<double>& mse) {
-  std::vector<double> lx, ly;
-  for (std::size_t j = 0; j < ks.size(); ++j) {
-    lx.push_back(std::log(static_cast<double>(ks[j])));
-    ly.push_back(std::log(mse[j]));
-  }
-  return testing::ols_slope(lx, ly);
-}
-
 class SaRate : public ::testing::TestWithParam<RateCase> {};
 
+// The measurement itself is experiment::measure_sa_rate (shared with `rftaxis paper`, claims 4-6);
+// the exact recursion (*) is written out again here, with the gains spelled out rather than taken
+// from GainSchedule, so that a wrong schedule cannot move both sides together.
 TEST_P(SaRate, MseSlopeMatchesMinusBeta) {
   const RateCase c = GetParam();
-  SaOptions o;
-  o.gains = GainSchedule{c.a, c.A, c.alpha, kH, c.gamma};
-  o.iterations = kIterations;
-  o.sense = Sense::kMaximize;
-  const NoisyQuadratic f{Eigen::Vector2d::Zero(), kLambda, 0.0, kSigma};
-  const Eigen::Vector2d x0(1.0, -1.0);
-  const std::vector<int> ks = tail_grid();
+  experiment::SaRateOptions o;
+  o.sa.gains = GainSchedule{c.a, c.A, c.alpha, kH, c.gamma};
+  o.sa.iterations = kIterations;
+  o.sa.sense = Sense::kMaximize;
+  o.x0 = Eigen::Vector2d(1.0, -1.0);
+  o.lambda = kLambda;
+  o.sigma = kSigma;
+  o.checkpoints = experiment::log_spaced_checkpoints(kIterations / 10, kIterations, 25);  // the last decade
+  o.runs = kSeeds;
+  o.seed = 2024;
+  o.jackknife_groups = 0;  // leave one seed out
+  const std::vector<int>& ks = o.checkpoints;
+  const experiment::SaRateResult r = experiment::measure_sa_rate(o);
 
-  // err[seed][j] = |x_{ks[j]}|^2.
-  std::vector<std::vector<double>> err(kSeeds, std::vector<double>(ks.size()));
-  for (int seed = 0; seed < kSeeds; ++seed) {
-    Rng rng(derive_seed(2024, static_cast<std::uint64_t>(seed)));
-    std::size_t j = 0;
-    run(f, x0, o, CentralDifference{1}, rng, [&](const Step&, const StochasticApproximation& sa) {
-      if (j < ks.size() && sa.k() == ks[j]) err[seed][j++] = sa.iterate().squaredNorm();
-    });
-    ASSERT_EQ(j, ks.size());
-  }
-
-  // Exact second moment (*), summed over the two components. The gains are written out here,
-  // not taken from GainSchedule, so that a wrong schedule cannot move both sides together.
+  // Exact second moment (*), summed over the two components.
   std::vector<double> exact(ks.size());
   {
-    double s = x0(0) * x0(0);  // both components start at the same |x0_i| = 1
+    double s = 1.0;  // both components start at the same |x0_i| = 1
     std::size_t j = 0;
     for (int k = 0; k < kIterations && j < ks.size(); ++k) {
       const double ak = c.a / std::pow(k + 1.0 + c.A, c.alpha);
@@ -102,29 +77,12 @@ TEST_P(SaRate, MseSlopeMatchesMinusBeta) {
       if (k + 1 == ks[j]) exact[j++] = 2.0 * s;
     }
   }
+  const std::vector<double> library_exact = experiment::exact_sa_mse(o);
+  for (std::size_t j = 0; j < ks.size(); ++j) EXPECT_NEAR(library_exact[j], exact[j], 1e-12 * exact[j]) << "k " << ks[j];
 
-  std::vector<double> sum(ks.size(), 0.0);
-  for (const auto& e : err)
-    for (std::size_t j = 0; j < ks.size(); ++j) sum[j] += e[j];
-  std::vector<double> mse(ks.size());
-  for (std::size_t j = 0; j < ks.size(); ++j) mse[j] = sum[j] / kSeeds;
-  const double slope = fit(ks, mse);
-
-  // Jackknife over seeds.
-  std::vector<double> loo(kSeeds);
-  double loo_mean = 0.0;
-  for (int i = 0; i < kSeeds; ++i) {
-    std::vector<double> m(ks.size());
-    for (std::size_t j = 0; j < ks.size(); ++j) m[j] = (sum[j] - err[i][j]) / (kSeeds - 1);
-    loo[i] = fit(ks, m);
-    loo_mean += loo[i] / kSeeds;
-  }
-  double jack = 0.0;
-  for (double s : loo) jack += (s - loo_mean) * (s - loo_mean);
-  const double se = std::sqrt((kSeeds - 1.0) / kSeeds * jack);
-
+  const double slope = r.slope, se = r.slope_se;
   const double beta = check_convergence(c.alpha, c.gamma).beta;
-  const double slope_exact = fit(ks, exact);
+  const double slope_exact = experiment::log_log_slope(ks, exact);
   std::printf("[ rate     ] alpha=%.3f gamma=%.4f: slope %.4f (exact %.4f, -beta %.4f), se %.4f\n",
               c.alpha, c.gamma, slope, slope_exact, -beta, se);
   EXPECT_LT(std::abs(slope_exact + beta), 0.03) << "horizon too short for the asymptotics";
@@ -132,8 +90,8 @@ TEST_P(SaRate, MseSlopeMatchesMinusBeta) {
   EXPECT_LE(std::abs(slope - slope_exact), 4.0 * se);
 
   std::vector<double> last;
-  for (const auto& e : err) last.push_back(e.back());
-  const auto m = testing::moments(last);
+  for (const auto& e : r.squared_error) last.push_back(e.back());
+  const auto m = experiment::sample_moments(last);
   EXPECT_NEAR(m.mean, exact.back(), 4.0 * m.se_mean);
 }
 

@@ -15,7 +15,7 @@
 #include <cstdio>
 #include <vector>
 
-#include "stats.hpp"
+#include "rftaxis/experiment/statistics.hpp"
 
 namespace rftaxis::optim {
 namespace {
@@ -58,7 +58,7 @@ TEST(SkewedQuartic, SpsaBeatsFdsaAtEqualMeasurements) {
   const auto fdsa = normalised_losses(CentralDifference{1}, measurements, runs);
   std::vector<double> diff(runs);
   for (int r = 0; r < runs; ++r) diff[r] = fdsa[r] - spsa[r];
-  const auto ms = testing::moments(spsa), mf = testing::moments(fdsa), md = testing::moments(diff);
+  const auto ms = experiment::sample_moments(spsa), mf = experiment::sample_moments(fdsa), md = experiment::sample_moments(diff);
   std::printf("[ quartic  ] %d measurements: SPSA L/L0 = %.4f (se %.4f), FDSA %.4f (se %.4f), "
               "ratio SPSA/FDSA %.3f\n",
               measurements, ms.mean, ms.se_mean, mf.mean, mf.se_mean, ms.mean / mf.mean);

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "rftaxis/experiment/monte_carlo.hpp"
+#include "rftaxis/experiment/statistics.hpp"
 
 namespace rftaxis::experiment {
 namespace {
@@ -25,11 +26,6 @@ MonteCarloSummary run(const Scenario& s, std::uint64_t runs, int threads = 2) {
   return run_monte_carlo(s, o);
 }
 
-double se_difference(const MonteCarloSummary& a, const MonteCarloSummary& b) {
-  const double p = a.success_rate(), q = b.success_rate();
-  return std::sqrt(p * (1 - p) / static_cast<double>(a.runs) + q * (1 - q) / static_cast<double>(b.runs) + 1e-12);
-}
-
 constexpr std::uint64_t kRuns = 80;
 
 // Ground robot, strong multipath: the fading is a fixed bias at each probe point, which naive
@@ -37,7 +33,7 @@ constexpr std::uint64_t kRuns = 80;
 TEST(TaxisExperiment, GroundMultipathNaiveDoesWorseThanLinearFit) {
   const auto naive = run(room({{"taxis.estimator", "central_difference"}}), kRuns);
   const auto fit = run(room({{"taxis.estimator", "linear_fit"}}), kRuns);
-  EXPECT_GT(fit.success_rate() - naive.success_rate(), 3 * se_difference(fit, naive))
+  EXPECT_GT(fit.success_rate() - naive.success_rate(), 3 * success_rate_se_difference(fit, naive))
       << "naive " << naive.success_rate() << ", linear fit " << fit.success_rate();
   EXPECT_LT(fit.final_error_m.median(), naive.final_error_m.median());
 }
@@ -54,9 +50,9 @@ TEST(TaxisExperiment, FlyingJitterMakesNaiveWorkAgain) {
                                     {"robot.platform", "flying"},
                                     {"robot.hover_jitter_m", "0.2"}}),
                               kRuns);
-  EXPECT_GT(flying.success_rate() - ground.success_rate(), 3 * se_difference(flying, ground))
+  EXPECT_GT(flying.success_rate() - ground.success_rate(), 3 * success_rate_se_difference(flying, ground))
       << "ground " << ground.success_rate() << ", flying " << flying.success_rate();
-  EXPECT_GT(flying.success_rate() - flying_fit.success_rate(), -3 * se_difference(flying, flying_fit));
+  EXPECT_GT(flying.success_rate() - flying_fit.success_rate(), -3 * success_rate_se_difference(flying, flying_fit));
 }
 
 // Bridging two equal nodes with no fading: the robot ends near the midpoint (equal signal, max sum).
@@ -108,7 +104,7 @@ TEST(TaxisExperiment, ContinuousReachesSoonerThanFdsa) {
   const auto continuous = run(room({{"taxis.algorithm", "continuous"}}), 40);
   EXPECT_LT(continuous.reach_ratio.median(), 0.5 * fdsa.reach_ratio.median());
   EXPECT_LT(continuous.path_ratio.median(), 0.5 * fdsa.path_ratio.median());
-  EXPECT_GT(continuous.success_rate() - fdsa.success_rate(), -3 * se_difference(continuous, fdsa))
+  EXPECT_GT(continuous.success_rate() - fdsa.success_rate(), -3 * success_rate_se_difference(continuous, fdsa))
       << "continuous " << continuous.success_rate() << ", fdsa/linear_fit " << fdsa.success_rate();
 }
 
@@ -131,7 +127,7 @@ TEST(TaxisExperiment, ContinuousPeakCheckEscapesLocalPeaks) {
   EXPECT_EQ(checked.ascent_reaches, unchecked.ascent_reaches);  // same worlds
   EXPECT_GT(p - ceiling, 3 * std::sqrt(p * (1 - p) / n + ceiling * (1 - ceiling) / n))
       << "success " << p << ", local-ascent ceiling " << ceiling;
-  EXPECT_GT(p - unchecked.success_rate(), 3 * se_difference(checked, unchecked));
+  EXPECT_GT(p - unchecked.success_rate(), 3 * success_rate_se_difference(checked, unchecked));
   auto false_rate = [](const MonteCarloSummary& m) {
     return static_cast<double>(m.false_arrivals) / static_cast<double>(std::max<std::uint64_t>(m.arrivals, 1));
   };
