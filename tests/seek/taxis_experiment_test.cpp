@@ -90,11 +90,34 @@ TEST(TaxisExperiment, SameSeedSameResultsWhateverTheThreadCount) {
   EXPECT_EQ(a.reach_ratio.quantile(0.9), b.reach_ratio.quantile(0.9));
 }
 
-// Chemotaxis baseline climbs: in free space without fading it ends closer than it started.
+// Chemotaxis baseline climbs: in free space without fading it ends nearer the node than a random
+// walk with the same move budget (the same scenario with the node silent: every reading is NaN, so
+// every run tumbles: the same run length, bounds and number of moves, uniformly random headings).
+// The mean final distances differ by more than 3 standard errors of their difference
+// (independent episodes: se^2 = s1^2/n1 + s2^2/n2; one-sided, ~0.1 % false alarm if equal).
+std::vector<double> final_errors(const Scenario& s, std::uint64_t runs, std::uint64_t seed) {
+  std::vector<double> out;
+  MonteCarloOptions o;
+  o.runs = runs;
+  o.seed = seed;
+  o.threads = 2;
+  o.on_result = [&](const EpisodeResult& r) { out.push_back(r.final_error_m); };
+  run_monte_carlo(s, o);
+  return out;
+}
+
 TEST(TaxisExperiment, ChemotaxisGetsCloser) {
-  const auto m = run(room({{"radio.fading.model", "none"}, {"taxis.algorithm", "chemotaxis"}}), 20);
+  const Scenario chemo = room({{"radio.fading.model", "none"}, {"taxis.algorithm", "chemotaxis"}});
+  Scenario walk = chemo;
+  ASSERT_EQ(walk.channel.nodes.size(), 1U);
+  walk.channel.nodes[0].tx_power_dbm = -300.0;  // never above the -95 dBm sensitivity: never heard
+  const std::uint64_t n = 40;
+  const auto c = sample_moments(final_errors(chemo, n, chemo.seed));
+  const auto w = sample_moments(final_errors(walk, n, chemo.seed));
+  const double se = std::sqrt(c.se_mean * c.se_mean + w.se_mean * w.se_mean);
+  EXPECT_GT(w.mean - c.mean, 3 * se) << "chemotaxis " << c.mean << " m, random walk " << w.mean << " m from the node";
   const double start = (Vec3(3, 4, 0) - Vec3(9, 9, 0)).norm();
-  EXPECT_LT(m.final_error_m.median(), 0.5 * start);
+  EXPECT_LT(c.mean + 3 * c.se_mean, start) << "chemotaxis did not get closer than its start";
 }
 
 // Issue 6: a robot that keeps driving and fits a plane to every packet on its recent path reaches
