@@ -31,7 +31,7 @@ std::vector<std::filesystem::path> suite_files(const std::filesystem::path& dir)
       files.push_back(e.path());
   if (ec || files.empty())
     throw ConfigError(dir.string(), 0, "--suite",
-                      "no bench scenarios (*.yaml) here; run from the repository root or pass --suite DIR");
+                      "no bench scenarios (*.yaml) here; pass --suite DIR");
   std::sort(files.begin(), files.end());
   return files;
 }

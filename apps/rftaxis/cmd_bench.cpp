@@ -8,6 +8,7 @@
 #include "bench_quartic.hpp"
 #include "bench_suite.hpp"
 #include "commands.hpp"
+#include "data_root.hpp"
 
 namespace rftaxis::cli {
 namespace {
@@ -16,7 +17,7 @@ struct BenchOptions {
   std::uint64_t runs = 100;
   int threads = 1;
   std::optional<std::uint64_t> seed;
-  std::string suite = "bench/scenarios";
+  std::string suite;  ///< empty: bench/scenarios under find_data_root()
   bool json = false, quick = false, skip_quality = false, skip_quartic = false;
 };
 
@@ -31,7 +32,9 @@ int run_bench(const BenchOptions& o) {
     q.on_row = [](const std::string& scenario, const std::string& algorithm) {
       std::cerr << "bench: " << scenario << " / " << algorithm << "\n";
     };
-    const auto rows = run_quality_suite(suite_files(o.suite), q);
+    const std::filesystem::path suite =
+        o.suite.empty() ? find_data_root("bench/scenarios", "--suite") / "bench/scenarios" : std::filesystem::path(o.suite);
+    const auto rows = run_quality_suite(suite_files(suite), q);
     if (o.json) {
       out["quality"] = quality_json(rows);
     } else {
@@ -78,7 +81,9 @@ void add_bench_command(CLI::App& app, int& exit_code) {
       ->check(CLI::Range(1, 256))
       ->capture_default_str();
   sub->add_option("--seed", opts->seed, "Master seed for every scenario (default: each scenario's own seed)");
-  sub->add_option("--suite", opts->suite, "Directory of the bench scenarios")->capture_default_str();
+  sub->add_option("--suite", opts->suite,
+                  "Directory of the bench scenarios (default: the installed share/rftaxis/bench/scenarios, "
+                  "else the source tree's bench/scenarios, else ./bench/scenarios)");
   sub->add_flag("--json", opts->json, "Print one JSON object instead of the Markdown tables");
   sub->add_flag("--quick", opts->quick, "Smaller quartic study (10 runs, budgets 1000 and 2000): for CI");
   sub->add_flag("--no-quality", opts->skip_quality, "Skip the scenario suite");

@@ -1,18 +1,21 @@
 // rftaxis paper: regenerates the paper's figures (PNG + SVG) from the simulator and a claims
 // table (theory next to simulation, with tolerances and PASS/FAIL) into --out, with README.md and
-// index.html showing both. See docs/paper.md for every scenario, seed and formula.
+// index.html showing both. See docs/paper.md for every scenario, seed and formula. Exits 1 when
+// a claim fails (each failure named on stderr), 0 when all pass.
 #include <chrono>
 #include <iostream>
 
 #include "commands.hpp"
+#include "data_root.hpp"
 #include "paper_report.hpp"
+#include "rftaxis/core/error.hpp"
 
 namespace rftaxis::cli {
 namespace {
 
 struct PaperOptions {
   std::string out = "paper";
-  std::string root = ".";
+  std::string root;  ///< empty: find_data_root()
   bool quick = false;
   int threads = 1;
 };
@@ -21,7 +24,14 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-int run_paper(const PaperOptions& o) {
+int run_paper(const PaperOptions& options) {
+  PaperOptions o = options;
+  // Every file the paper reads, relative to the root (paper_figures.cpp, paper_claims.cpp).
+  const std::filesystem::path room = "tests/data/scenarios/multipath_room.yaml";
+  if (o.root.empty()) o.root = find_data_root(room, "--root").string();
+  for (const std::filesystem::path& need : {room, std::filesystem::path("bench/scenarios/paper_fdsa_steps.yaml")})
+    if (!std::filesystem::exists(std::filesystem::path(o.root) / need))
+      throw ConfigError(o.root, 0, "--root", "no " + need.string() + " under it");
   const std::filesystem::path dir(o.out);
   std::filesystem::create_directories(dir);
   auto progress = [](const std::string& what) { std::cerr << "paper: " << what << "\n"; };
@@ -49,11 +59,19 @@ int run_paper(const PaperOptions& o) {
   write_claims_file(dir / "claims.md", claims, info);
   write_readme(dir / "README.md", figures, claims, info);
   write_index_html(dir / "index.html", figures, claims, info);
-  int passed = 0;
-  for (const auto& claim : claims) passed += claim.pass ? 1 : 0;
-  std::cout << "paper done: " << figures.size() << " figures, " << passed << "/" << claims.size()
+  int passed = 0, number = 0;
+  for (const auto& claim : claims) {
+    ++number;
+    if (claim.pass) {
+      ++passed;
+    } else {
+      std::cerr << "paper: claim " << number << " FAILS: " << claim.claim << "\n  theory: " << claim.theory
+                << "\n  simulation: " << claim.simulation << "\n  tolerance: " << claim.tolerance << "\n";
+    }
+  }
+  std::cout << "paper done: " << figures.size() << " figures, " << passed << " of " << claims.size()
             << " claims pass -> " << (dir / "README.md").string() << "\n";
-  return 0;
+  return passed == static_cast<int>(claims.size()) ? 0 : 1;  // a failed claim is a runtime failure
 }
 
 }  // namespace
@@ -62,8 +80,9 @@ void add_paper_command(CLI::App& app, int& exit_code) {
   auto opts = std::make_shared<PaperOptions>();
   auto* sub = app.add_subcommand("paper", "Regenerate the paper's figures and the claims table from the simulator");
   sub->add_option("--out", opts->out, "Output directory")->capture_default_str();
-  sub->add_option("--root", opts->root, "Repository root (where bench/scenarios/ and tests/data/ are)")
-      ->capture_default_str();
+  sub->add_option("--root", opts->root,
+                  "Directory holding bench/scenarios/ and tests/data/scenarios/ (default: the installed "
+                  "share/rftaxis, else the source tree, else the working directory)");
   sub->add_flag("--quick", opts->quick, "Fewer repetitions and coarser maps (well under a minute; for CI)");
   sub->add_option("--threads", opts->threads, "Worker threads for the Monte Carlo claims")
       ->check(CLI::Range(1, 256))
