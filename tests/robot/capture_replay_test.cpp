@@ -331,8 +331,11 @@ fs::path aircrack_capture() {
 // apart, over ~92 s. Replayed at scale 0.2 they come ~0.2 s apart (the loop's packet_rate_hz = 5)
 // and span ~18 s of loop time: about what 5 FDSA iterations in 2D take (4 probe holds of
 // (2 + 0.5) / 5 = 0.5 s, and ~1.5 m of moves at 2 m/s, each). Frames heard while moving are
-// drained, as on a robot. Observed: 5 iterations, 1 hold (an empty probe in a gap of the
-// recording), 52 packets used of 72 read, 16.3 s.
+// drained, as on a robot. The capture and the loop are fixed and deterministic (no random draw
+// reaches central-difference FDSA), so the counts are exact, recorded from a run and asserted: 5
+// iterations, 1 hold (an empty probe in a gap of the recording), 52 packets used of 72 read,
+// 16.3112 s; run to the end of the recording: 6 iterations, 6 holds (that one and the 5 in a row
+// that stop it), 63 packets used, all 84 frames delivered.
 constexpr const char* kNodeMac = "28:10:7b:94:bb:29";
 constexpr double kScale = 0.2;
 
@@ -385,12 +388,13 @@ TEST(CaptureReplay, ARealCaptureDrivesFdsaEndToEnd) {
   ::testing::Test::RecordProperty("readings", static_cast<int>(r.readings.size()));
   ::testing::Test::RecordProperty("time_s", std::to_string(r.summary.time_s));
   ::testing::Test::RecordProperty("termination", r.summary.termination);
-  EXPECT_GT(r.summary.packets_used, 0);
-  EXPECT_GT(r.summary.iterations, 0);
-  // Every iteration either moved or held (too few packets in a gap of the recording); it ends by
-  // its iteration limit, or by holds when the recording ran out.
-  EXPECT_TRUE(r.summary.iterations == 5 || r.summary.termination == "too many consecutive holds")
-      << r.summary.termination;
+  // The recorded counts (see above): exact, since the data and the loop are fixed.
+  EXPECT_EQ(r.summary.iterations, 5);
+  EXPECT_EQ(r.summary.holds, 1);
+  EXPECT_EQ(r.summary.packets_used, 52);
+  EXPECT_EQ(r.readings.size(), 72U);
+  EXPECT_NEAR(r.summary.time_s, 16.3112, 1e-4);
+  EXPECT_EQ(r.summary.termination, "iteration limit reached");
   EXPECT_TRUE(r.summary.estimate.allFinite());
   ASSERT_FALSE(r.commands.empty());
   for (const auto& c : r.commands) {
@@ -434,8 +438,9 @@ TEST(CaptureReplay, WhenTheRecordingRunsOutTheLoopHoldsAndStops) {
   EXPECT_TRUE(r.exhausted);
   EXPECT_EQ(r.stats.delivered, 84U);
   EXPECT_EQ(r.summary.termination, "too many consecutive holds");
-  EXPECT_GE(r.summary.holds, 5);
-  EXPECT_LT(r.summary.iterations, 200);
+  EXPECT_EQ(r.summary.holds, 6);  // the gap's hold, then max_consecutive_holds = 5 in a row
+  EXPECT_EQ(r.summary.iterations, 6);
+  EXPECT_EQ(r.summary.packets_used, 63);
   for (const auto& c : r.commands) EXPECT_TRUE(c.displacement_m.allFinite());
 }
 
