@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <numbers>
 #include <type_traits>
 
@@ -171,6 +172,15 @@ Claim rate_claim(double alpha, double gamma, double a, double big_a, int runs, i
               fmt(", %.0f runs, k in [%.0f, %.0f], seed 606", runs, iterations / 10.0, iterations)};
 }
 
+// Student's t quantile with nu degrees of freedom at the probability Phi(z) of the standard
+// normal quantile z: the Cornish-Fisher expansion of Abramowitz & Stegun 26.7.5 to 1/nu^3
+// (error < 0.01 for z = 3, nu >= 9).
+double student_t_quantile(double z, int nu) {
+  const double n = nu, z2 = z * z;
+  return z + z * (z2 + 1) / (4 * n) + z * ((5 * z2 + 16) * z2 + 3) / (96 * n * n) +
+         z * (((3 * z2 + 19) * z2 + 17) * z2 - 15) / (384 * n * n * n);
+}
+
 // ---- Monte Carlo claims on scenarios ----
 experiment::MonteCarloSummary monte_carlo(const experiment::Scenario& s, std::uint64_t runs, int threads) {
   experiment::MonteCarloOptions o;
@@ -261,18 +271,53 @@ std::vector<Claim> compute_claims(const ClaimsOptions& o) {
   }
   say("skewed quartic: SPSA vs FDSA");
   {
+    // Spall (1992, sec. 4): with the same gains, SPSA and FDSA reach the same asymptotic MSE in the
+    // same number of iterations, and FDSA spends 2p measurements per iteration to SPSA's 2: the
+    // ratio of measurements at equal loss tends to p. That is the whole of the theory's value; the
+    // tolerance is the sampling error of the measured ratio R = N_F(L_S) / N_S, where L_S is SPSA's
+    // mean loss at N_S = 2000 and N_F(L) the FDSA budget at which FDSA's mean loss curve reaches L
+    // (log-log interpolation between two curve points where the curve falls like N^-b, b local).
+    // Delta method: ln R moves by 1/b times the relative error of L_S and of the curve there, so
+    //   se(ln R) = sqrt((se_S / L_S)^2 + (se_F / L_F)^2) / b,
+    // with se_F / L_F the larger relative s.e. of the two bracketing curve points (they share
+    // seeds, so the interpolated point's error is no larger). The standard errors are themselves
+    // estimated from n runs of a heavy-tailed loss, so the interval uses Student's t with n - 1
+    // degrees of freedom at the 3-sigma level (two-sided 0.27 %): t = 3.35 for n = 25, 3.16 for
+    // n = 50 (Abramowitz & Stegun 26.7.5). PASS when p lies in R exp(+-t se(ln R)).
+    // Seeds 1..10 and 1998, 50 runs: R = 5.6 .. 12.2 (geometric mean 8.1: at 2000 measurements the
+    // ratio is still below its limit p), |ln(R/p)| / se <= 2.9; 25 runs (--quick): <= 1.9; 10 runs:
+    // <= 3.3.
     QuarticOptions q;
-    q.runs = o.quick ? 10 : 50;
+    q.runs = o.quick ? 25 : 50;
     q.budgets = {2000};
     q.fdsa_curve = {1000, 2000, 5000, 10000, 20000, 50000, 100000};
     const auto r = run_quartic_comparison(q);
     const auto& e = r.equivalence.front();
+    const QuarticCell* spsa = r.find("spsa", e.spsa_measurements);
+    const double p = r.p;
+    double se_ln = std::numeric_limits<double>::infinity();
+    if (e.fdsa_measurements) {
+      for (std::size_t i = 0; i + 1 < r.fdsa_curve.size(); ++i) {
+        const QuarticCell &a = r.fdsa_curve[i], &b = r.fdsa_curve[i + 1];
+        if (a.mean >= e.spsa_loss && b.mean <= e.spsa_loss) {
+          const double local_b = std::log(a.mean / b.mean) / std::log(double(b.measurements) / a.measurements);
+          const double rel_f = std::max(a.se / a.mean, b.se / b.mean), rel_s = spsa->se / spsa->mean;
+          se_ln = std::sqrt(rel_s * rel_s + rel_f * rel_f) / local_b;
+          break;
+        }
+      }
+    }
     const double ratio = e.fdsa_measurements ? e.ratio() : std::numeric_limits<double>::infinity();
+    const double t = student_t_quantile(3.0, q.runs - 1);
+    const double lo = ratio * std::exp(-t * se_ln), hi = ratio * std::exp(t * se_ln);
+    const bool pass = std::isfinite(se_ln) && std::abs(std::log(ratio / p)) <= t * se_ln;
     claims.push_back({"SPSA needs about p times fewer loss measurements than FDSA (Spall 1992), skewed quartic p = 10",
-                      "measurement ratio FDSA/SPSA at equal mean loss ~ p = 10",
-                      fmt("SPSA at 2000: L/L0 = %.4f; FDSA needs %.0f measurements for it: ratio %.1f", e.spsa_loss,
-                          e.fdsa_measurements.value_or(-1), ratio),
-                      "order of magnitude: ratio within [p/3, 3p] = [3.3, 30]", ratio >= 10.0 / 3 && ratio <= 30.0,
+                      "measurement ratio FDSA/SPSA at equal mean loss -> p = 10 (asymptotic, same gains)",
+                      fmt("SPSA at 2000: L/L0 = %.4f +- %.4f; FDSA needs %.0f measurements for it: ratio %.1f", e.spsa_loss,
+                          spsa->se, e.fdsa_measurements.value_or(-1), ratio),
+                      fmt("p within R exp(+-t se(ln R)), delta method, se(ln R) = %.3f, t(3 sigma, %.0f dof) = ", se_ln,
+                          q.runs - 1) + fmt("%.2f: [%.1f, %.1f]", t, lo, hi),
+                      pass,
                       fmt("a = 0.2, A = 10%% of iterations, alpha = 0.602, h = 0.2, gamma = 0.101; %.0f runs, seed 1998",
                           q.runs)});
   }

@@ -5,7 +5,7 @@
 # (no --suite, no --root).
 # Usage: paper_bench_test.sh RFTAXIS_BINARY SOURCE_DIR WORK_DIR
 set -u
-bin=$1 src=$2 work=$3
+bin=$(realpath "$1") src=$2 work=$3
 rm -rf "$work" && mkdir -p "$work"
 failures=0 passes=0
 fail() { echo "FAIL $1"; failures=$((failures + 1)); }
