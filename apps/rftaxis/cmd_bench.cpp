@@ -34,6 +34,7 @@ int run_bench(const BenchOptions& o) {
     };
     const std::filesystem::path suite =
         o.suite.empty() ? find_data_root("bench/scenarios", "--suite") / "bench/scenarios" : std::filesystem::path(o.suite);
+    std::cerr << "bench: suite " << suite.string() << "\n";
     const auto rows = run_quality_suite(suite_files(suite), q);
     if (o.json) {
       out["quality"] = quality_json(rows);

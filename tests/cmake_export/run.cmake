@@ -1,5 +1,6 @@
 # ctest driver: install the build tree into a scratch prefix, then configure, build and run the
-# consumer against it. Variables: BUILD_DIR, SOURCE_DIR, WORK_DIR, SANITIZE (the installed static
+# consumer against it; and run the installed `rftaxis bench` from a scratch directory: it must use
+# the installed scenarios (<prefix>/share/rftaxis/bench/scenarios), not the source tree's. Variables: BUILD_DIR, SOURCE_DIR, WORK_DIR, SANITIZE (the installed static
 # libraries of a sanitizer build need the consumer linked with the same runtime).
 file(REMOVE_RECURSE ${WORK_DIR})
 set(sanitize_flags "")
@@ -24,4 +25,15 @@ endif()
 execute_process(COMMAND ${WORK_DIR}/build/consumer RESULT_VARIABLE rc)
 if(rc)
   message(FATAL_ERROR "the consumer computed the wrong power: ${rc}")
+endif()
+file(MAKE_DIRECTORY ${WORK_DIR}/elsewhere)
+execute_process(COMMAND ${WORK_DIR}/prefix/bin/rftaxis bench --runs 1 --no-quartic --json
+                WORKING_DIRECTORY ${WORK_DIR}/elsewhere RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(rc)
+  message(FATAL_ERROR "the installed rftaxis bench failed (${rc}): ${err}")
+endif()
+file(REAL_PATH ${WORK_DIR}/prefix/share/rftaxis/bench/scenarios installed_suite)
+string(FIND "${err}" "bench: suite ${installed_suite}" found)
+if(found EQUAL -1)
+  message(FATAL_ERROR "the installed rftaxis bench did not use ${installed_suite}: ${err}")
 endif()
