@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "rftaxis/experiment/monte_carlo.hpp"
+#include "rftaxis/experiment/statistics.hpp"
 
 namespace rftaxis::experiment {
 namespace {
@@ -32,11 +33,6 @@ MonteCarloSummary run(const Scenario& s, std::uint64_t runs, int threads = 2) {
   return run_monte_carlo(s, o);
 }
 
-double se_difference(const MonteCarloSummary& a, const MonteCarloSummary& b) {
-  const double p = a.success_rate(), q = b.success_rate();
-  return std::sqrt(p * (1 - p) / static_cast<double>(a.runs) + q * (1 - q) / static_cast<double>(b.runs) + 1e-12);
-}
-
 constexpr std::uint64_t kRuns = 80;
 
 // Ground robot, strong multipath: the fading is a fixed bias at each probe point, which naive
@@ -44,7 +40,7 @@ constexpr std::uint64_t kRuns = 80;
 TEST(TaxisExperiment, GroundMultipathNaiveDoesWorseThanLinearFit) {
   const auto naive = run(room({{"taxis.estimator", "central_difference"}}), kRuns);
   const auto fit = run(room({{"taxis.estimator", "linear_fit"}}), kRuns);
-  EXPECT_GT(fit.success_rate() - naive.success_rate(), 3 * se_difference(fit, naive))
+  EXPECT_GT(fit.success_rate() - naive.success_rate(), 3 * success_rate_se_difference(fit, naive))
       << "naive " << naive.success_rate() << ", linear fit " << fit.success_rate();
   EXPECT_LT(fit.final_error_m.median(), naive.final_error_m.median());
 }
@@ -61,9 +57,9 @@ TEST(TaxisExperiment, FlyingJitterMakesNaiveWorkAgain) {
                                     {"robot.platform", "flying"},
                                     {"robot.hover_jitter_m", "0.2"}}),
                               kRuns);
-  EXPECT_GT(flying.success_rate() - ground.success_rate(), 3 * se_difference(flying, ground))
+  EXPECT_GT(flying.success_rate() - ground.success_rate(), 3 * success_rate_se_difference(flying, ground))
       << "ground " << ground.success_rate() << ", flying " << flying.success_rate();
-  EXPECT_GT(flying.success_rate() - flying_fit.success_rate(), -3 * se_difference(flying, flying_fit));
+  EXPECT_GT(flying.success_rate() - flying_fit.success_rate(), -3 * success_rate_se_difference(flying, flying_fit));
 }
 
 // Bridging two equal nodes with no fading: the robot ends near the midpoint (equal signal, max sum).
@@ -101,11 +97,34 @@ TEST(TaxisExperiment, SameSeedSameResultsWhateverTheThreadCount) {
   EXPECT_EQ(a.reach_ratio.quantile(0.9), b.reach_ratio.quantile(0.9));
 }
 
-// Chemotaxis baseline climbs: in free space without fading it ends closer than it started.
+// Chemotaxis baseline climbs: in free space without fading it ends nearer the node than a random
+// walk with the same move budget (the same scenario with the node silent: every reading is NaN, so
+// every run tumbles: the same run length, bounds and number of moves, uniformly random headings).
+// The mean final distances differ by more than 3 standard errors of their difference
+// (independent episodes: se^2 = s1^2/n1 + s2^2/n2; one-sided, ~0.1 % false alarm if equal).
+std::vector<double> final_errors(const Scenario& s, std::uint64_t runs, std::uint64_t seed) {
+  std::vector<double> out;
+  MonteCarloOptions o;
+  o.runs = runs;
+  o.seed = seed;
+  o.threads = 2;
+  o.on_result = [&](const EpisodeResult& r) { out.push_back(r.final_error_m); };
+  run_monte_carlo(s, o);
+  return out;
+}
+
 TEST(TaxisExperiment, ChemotaxisGetsCloser) {
-  const auto m = run(room({{"radio.fading.model", "none"}, {"taxis.algorithm", "chemotaxis"}}), 20);
+  const Scenario chemo = room({{"radio.fading.model", "none"}, {"taxis.algorithm", "chemotaxis"}});
+  Scenario walk = chemo;
+  ASSERT_EQ(walk.channel.nodes.size(), 1U);
+  walk.channel.nodes[0].tx_power_dbm = -300.0;  // never above the -95 dBm sensitivity: never heard
+  const std::uint64_t n = 40;
+  const auto c = sample_moments(final_errors(chemo, n, chemo.seed));
+  const auto w = sample_moments(final_errors(walk, n, chemo.seed));
+  const double se = std::sqrt(c.se_mean * c.se_mean + w.se_mean * w.se_mean);
+  EXPECT_GT(w.mean - c.mean, 3 * se) << "chemotaxis " << c.mean << " m, random walk " << w.mean << " m from the node";
   const double start = (Vec3(3, 4, 0) - Vec3(9, 9, 0)).norm();
-  EXPECT_LT(m.final_error_m.median(), 0.5 * start);
+  EXPECT_LT(c.mean + 3 * c.se_mean, start) << "chemotaxis did not get closer than its start";
 }
 
 // Issue 6: a robot that keeps driving and fits a plane to every packet on its recent path reaches
@@ -115,7 +134,7 @@ TEST(TaxisExperiment, ContinuousReachesSoonerThanFdsa) {
   const auto continuous = run(room({{"taxis.algorithm", "continuous"}}), 40);
   EXPECT_LT(continuous.reach_ratio.median(), 0.5 * fdsa.reach_ratio.median());
   EXPECT_LT(continuous.path_ratio.median(), 0.5 * fdsa.path_ratio.median());
-  EXPECT_GT(continuous.success_rate() - fdsa.success_rate(), -3 * se_difference(continuous, fdsa))
+  EXPECT_GT(continuous.success_rate() - fdsa.success_rate(), -3 * success_rate_se_difference(continuous, fdsa))
       << "continuous " << continuous.success_rate() << ", fdsa/linear_fit " << fdsa.success_rate();
 }
 
@@ -138,7 +157,7 @@ TEST(TaxisExperiment, ContinuousPeakCheckEscapesLocalPeaks) {
   EXPECT_EQ(checked.ascent_reaches, unchecked.ascent_reaches);  // same worlds
   EXPECT_GT(p - ceiling, 3 * std::sqrt(p * (1 - p) / n + ceiling * (1 - ceiling) / n))
       << "success " << p << ", local-ascent ceiling " << ceiling;
-  EXPECT_GT(p - unchecked.success_rate(), 3 * se_difference(checked, unchecked));
+  EXPECT_GT(p - unchecked.success_rate(), 3 * success_rate_se_difference(checked, unchecked));
   auto false_rate = [](const MonteCarloSummary& m) {
     return static_cast<double>(m.false_arrivals) / static_cast<double>(std::max<std::uint64_t>(m.arrivals, 1));
   };
