@@ -17,6 +17,9 @@ std::vector<AlgorithmVariant> bench_algorithms() {
   };
   return {{"fdsa/central_difference", fdsa("central_difference"), false},
           {"fdsa/linear_fit", fdsa("linear_fit"), false},
+          {"fdsa/linear_fit/calibrated",
+           {{"taxis.algorithm", "fdsa"}, {"taxis.estimator", "linear_fit"}, {"taxis.gains", "calibrate"}},
+           false},
           {"spsa", {{"taxis.algorithm", "spsa"}}, false},
           {"rdsa", {{"taxis.algorithm", "rdsa"}}, false},
           {"chemotaxis", {{"taxis.algorithm", "chemotaxis"}}, false},

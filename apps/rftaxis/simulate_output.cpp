@@ -5,6 +5,7 @@
 #include <fstream>
 
 #include "rftaxis/core/error.hpp"
+#include "rftaxis/experiment/field_survey.hpp"
 
 namespace rftaxis::cli {
 
@@ -83,16 +84,16 @@ void print_summary_table(std::ostream& out, const experiment::Scenario& s, std::
 
 void write_episode_header(std::ostream& out) {
   out << "episode,seed,success,final_error_m,estimate_error_m,path_length_m,path_ratio,reach_ratio,packets,time_s,"
-         "iterations,holds,arrived,uncertainty_m,rejected_peaks,ascent_reaches,ascent_reach_ratio,termination\n";
+         "iterations,holds,arrived,uncertainty_m,rejected_peaks,ascent_reaches,ascent_reach_ratio,noticed_reach_ratio,noise_sigma_db,sweep_noise_sigma_db,termination\n";
 }
 
 void write_episode_row(std::ostream& out, const experiment::EpisodeResult& r) {
   char line[512];
-  std::snprintf(line, sizeof line, "%llu,%llu,%d,%.6f,%.6f,%.6f,%.6f,%.6f,%ld,%.3f,%d,%d,%d,%.3f,%d,%d,%.6f,%s\n",
+  std::snprintf(line, sizeof line, "%llu,%llu,%d,%.6f,%.6f,%.6f,%.6f,%.6f,%ld,%.3f,%d,%d,%d,%.3f,%d,%d,%.6f,%.6f,%.4f,%.4f,%s\n",
                 static_cast<unsigned long long>(r.index), static_cast<unsigned long long>(r.seed), r.success ? 1 : 0,
                 r.final_error_m, r.estimate_error_m, r.path_length_m, r.path_ratio(), r.reach_ratio(), r.packets,
                 r.time_s, r.iterations, r.holds, r.arrived ? 1 : 0, r.uncertainty_m, r.rejected_peaks, r.ascent_reaches ? 1 : 0,
-                r.ascent_reach_ratio(), r.termination.c_str());
+                r.ascent_reach_ratio(), r.noticed_reach_ratio(), r.noise_sigma_db, r.sweep_noise_sigma_db, r.termination.c_str());
   out << line << std::flush;  // results are written as they go
 }
 
@@ -114,8 +115,14 @@ void write_trace_csv(const std::string& file, const experiment::Scenario& s, con
   const std::string empty3 = d3 ? ",,," : ",,";
   for (const auto& m : trace.moves) out << "move," << m.time_s << ",,,," << v(m.true_position).substr(1) << v(m.odometry) << "\n";
   for (const auto& it : trace.iterates) out << "iterate,," << it.k << ",,," << v(it.true_position).substr(1) << v(it.odometry) << "\n";
-  for (const auto& sm : trace.samples)
-    out << "sample," << sm.time_s << ",," << s.channel.nodes[sm.node].name << "," << sm.rssi_dbm << empty3 << v(sm.odometry) << "\n";
+  // Samples in full (round-trip) precision: `field --points` at their true positions must give back
+  // exactly their readings when noise, rounding and loss are off.
+  for (const auto& sm : trace.samples) {
+    out << "sample," << experiment::round_trip(sm.time_s) << ",," << s.channel.nodes[sm.node].name << ","
+        << experiment::round_trip(sm.rssi_dbm);
+    for (int i = 0; i < (d3 ? 3 : 2); ++i) out << "," << experiment::round_trip(sm.true_position[i]);
+    out << v(sm.odometry) << "\n";
+  }
   out << "optimum,,,,," << v(trace.optimum).substr(1) << empty3 << "\n";
   out << "estimate,,,,," << v(trace.estimate_true).substr(1) << empty3 << "\n";
 }

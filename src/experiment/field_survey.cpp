@@ -1,5 +1,7 @@
 #include "rftaxis/experiment/field_survey.hpp"
 
+#include <charconv>
+
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -98,11 +100,7 @@ void write_csv(std::ostream& out, const radio::Channel& channel, const std::vect
                bool measured) {
   out << "x_m,y_m" << (dims == 3 ? ",z_m" : "") << ",node,mean_dbm,received_dbm" << (measured ? ",measured_dbm" : "")
       << "\n";
-  char buf[64];
-  auto num = [&buf](double v) {
-    std::snprintf(buf, sizeof buf, "%.6f", v);
-    return std::string(buf);
-  };
+  const auto num = [](double v) { return round_trip(v); };
   for (const FieldRow& r : rows) {
     out << num(r.position.x()) << ',' << num(r.position.y());
     if (dims == 3) out << ',' << num(r.position.z());
@@ -110,6 +108,12 @@ void write_csv(std::ostream& out, const radio::Channel& channel, const std::vect
     if (measured) out << ',' << (r.measured_dbm ? num(*r.measured_dbm) : "");
     out << '\n';
   }
+}
+
+std::string round_trip(double value) {
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof buf, value);
+  return std::string(buf, r.ptr);
 }
 
 std::vector<double> moving_average(const std::vector<double>& s, const std::vector<double>& y, double window_m) {

@@ -134,14 +134,21 @@ EpisodeResult run_scenario_episode(const Scenario& s, std::uint64_t master_seed,
     if (trace) trace->moves.push_back({time_s, true_position, odometry});
   });
   seek::EpisodeObserver observer;
+  std::map<std::pair<double, std::uint32_t>, Vec3> antennas;  // (time, node) -> antenna, for the trace
   if (trace) {
     trace->optimum = optimum;
     trace->moves.push_back({0.0, robot.truth().position, Vec3::Zero()});
     observer.on_iterate = [&](int k, const VecN& odometry) {
       trace->iterates.push_back({k, to_vec3(odometry), robot.truth().position});
     };
+    robot.set_packet_observer([&](const robot::RssiReading& reading, const Vec3& antenna) {
+      antennas[{reading.time_s, reading.node}] = antenna;
+    });
     observer.on_reading = [&](const robot::RssiReading& reading, const VecN& odometry) {
-      trace->samples.push_back({reading.time_s, reading.node, reading.rssi_dbm, to_vec3(odometry)});
+      const auto at = antennas.find({reading.time_s, reading.node});
+      const Vec3 antenna = at != antennas.end() ? at->second : robot.true_position_at(reading.time_s);
+      if (at != antennas.end()) antennas.erase(antennas.begin(), std::next(at));
+      trace->samples.push_back({reading.time_s, reading.node, reading.rssi_dbm, to_vec3(odometry), antenna});
     };
   }
   Rng perturbation(derive_seed(seed, Stream::kPerturbation));
@@ -162,6 +169,8 @@ EpisodeResult run_scenario_episode(const Scenario& s, std::uint64_t master_seed,
   r.arrived = summary.arrived;
   r.uncertainty_m = summary.uncertainty_m;
   r.rejected_peaks = summary.rejected_peaks;
+  r.noise_sigma_db = summary.noise_sigma_db;
+  r.sweep_noise_sigma_db = summary.sweep_noise_sigma_db;
   const Vec3 start = to_vec3(from_vec3(s.robot.start, s.world.dimensions));
   const auto ascent = seek::large_scale_ascent(objective, channel, start, s.world.bounds_min, s.world.bounds_max,
                                                s.world.dimensions, optimum, s.success_radius_m);

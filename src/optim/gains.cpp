@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <string>
 
@@ -64,6 +65,29 @@ GainSchedule calibrate_gains(const GainCalibration& c) {
   g.a = c.first_step * std::pow(g.A + 1.0, g.alpha) / c.gradient_magnitude;
   g.validate();
   return g;
+}
+
+double sweep_noise_sigma(const ProbePlan& plan, std::span<const Observation> observations) {
+  double rss = 0.0;
+  long dof = 0;
+  for (std::size_t l = 0; l < plan.legs.size(); ++l) {
+    const ProbeLeg& leg = plan.legs[l];
+    if (!leg.sweep) continue;
+    const Eigen::VectorXd axis = leg.to - leg.from;
+    if (!(axis.norm() > 0.0)) continue;
+    const Eigen::VectorXd u = axis / axis.norm();
+    double n = 0, ss = 0, sy = 0, sss = 0, ssy = 0, syy = 0;
+    for (const Observation& o : observations) {
+      if (o.leg != static_cast<int>(l) || o.offset.size() != u.size()) continue;
+      const double s = o.offset.dot(u);
+      n += 1, ss += s, sy += o.value, sss += s * s, ssy += s * o.value, syy += o.value * o.value;
+    }
+    if (n < 3) continue;
+    const double sxx = sss - ss * ss / n, sxy = ssy - ss * sy / n, tyy = syy - sy * sy / n;
+    rss += std::max(0.0, sxx > 0.0 ? tyy - sxy * sxy / sxx : tyy);
+    dof += static_cast<long>(n) - 2;
+  }
+  return dof > 0 ? std::sqrt(rss / static_cast<double>(dof)) : std::numeric_limits<double>::quiet_NaN();
 }
 
 double gradient_magnitude(std::span<const GradientEstimate> estimates) {

@@ -109,6 +109,7 @@ void SimulatedRobot::poll(double until_s, std::vector<RssiReading>& out) {
     if (!reading) continue;
     ++truth_.packets_received;
     out.push_back({t, static_cast<std::uint32_t>(node), *reading});
+    if (packet_observer_) packet_observer_(out.back(), antenna);
   }
   polled_until_s_ = std::max(polled_until_s_, until_s);
   // Odometry may be asked for the times of these packets; keep a few seconds of history.

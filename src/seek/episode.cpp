@@ -122,21 +122,31 @@ EpisodeSummary run_sa(const Objective& objective, const EpisodeOptions& o, robot
   std::vector<optim::Observation> obs;
 
   double noise_sigma_db = std::numeric_limits<double>::quiet_NaN();
+  double sweep_noise_sigma_db = std::numeric_limits<double>::quiet_NaN();
   if (o.calibrate_gains) {
     // The robot's own noise: the sample s.d. of the objective over packets heard standing still.
     noise_sigma_db = std::max(legs.standing_noise_sd(o.noise_packets, start), o.min_noise_sigma_db);
     // Spall (1998): |g0| from a few estimates at x0 with the provisional h, then the recipe.
     std::vector<optim::GradientEstimate> g0;
+    double sweep_ss = 0.0;
+    int sweeps = 0;
     for (int i = 0; i < 2; ++i) {
       const optim::ProbePlan plan = optim::plan(estimator, p, o.gains.h, rng);
       obs.clear();
       for (std::size_t l = 0; l < plan.legs.size(); ++l) legs.run_leg(plan.legs[l], static_cast<int>(l), start, obs);
       g0.push_back(optim::estimate(estimator, plan, obs));
+      const double s = optim::sweep_noise_sigma(plan, obs);
+      if (std::isfinite(s)) sweep_ss += s * s, ++sweeps;
     }
+    // Sweeps also see the frozen fading along the path, which a standing robot cannot: the noise
+    // the linear fit works against. Calibrate on the larger of the two (docs/optim.md).
+    if (sweeps > 0) sweep_noise_sigma_db = std::sqrt(sweep_ss / sweeps);
+    const double calibration_sigma =
+        std::isfinite(sweep_noise_sigma_db) ? std::max(noise_sigma_db, sweep_noise_sigma_db) : noise_sigma_db;
     legs.go_to(start);
     optim::GainCalibration c;
     c.iterations = o.iterations;
-    c.noise_sigma = noise_sigma_db;
+    c.noise_sigma = calibration_sigma;
     try {
       c.gradient_magnitude = optim::gradient_magnitude(g0);
     } catch (const Error&) {
@@ -194,6 +204,7 @@ EpisodeSummary run_sa(const Objective& objective, const EpisodeOptions& o, robot
   out.gains_used = sa_options.gains;
   out.arrived = sa.termination() == optim::Termination::kStalled;
   out.noise_sigma_db = noise_sigma_db;
+  out.sweep_noise_sigma_db = sweep_noise_sigma_db;
   return out;
 }
 
@@ -248,6 +259,7 @@ EpisodeSummary run_episode(const Objective& objective, const EpisodeOptions& opt
                                     if (observer.on_iterate) observer.on_iterate(0, x);
                                   });
     EpisodeSummary out;
+    out.noise_sigma_db = out.sweep_noise_sigma_db = std::numeric_limits<double>::quiet_NaN();
     out.iterations = r.passes;
     out.packets_used = r.packets_used;
     out.time_s = r.time_s;

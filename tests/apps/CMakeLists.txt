@@ -3,3 +3,5 @@ add_test(NAME cli.end_to_end COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.s
                                       ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli_out)
 set_tests_properties(cli.end_to_end PROPERTIES TIMEOUT 300)
 add_test(NAME cli.paper_bench COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/paper_bench_test.sh $<TARGET_FILE:rftaxis_cli> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/paper_bench_out)
+add_test(NAME cli.one_world COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/one_world_test.sh $<TARGET_FILE:rftaxis_cli>
+                                     ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/one_world_out)

@@ -29,7 +29,7 @@ check field_grid3d 0 "$bin" field --scenario "$src/examples/flying_3d.yaml" --gr
 expect_in field_grid3d_header "$work/grid/field_grid.csv" "^x_m,y_m,z_m,node,mean_dbm,received_dbm$"
 printf 'x,y\n1,1\n2.5,3\n' >"$work/points.csv"
 check field_points 0 "$bin" field --points "$work/points.csv" --measured --out "$work/points"
-expect_in field_points_rows "$work/points/field_points.csv" "^2.500000,3.000000,target,"
+expect_in field_points_rows "$work/points/field_points.csv" "^2.5,3,target,"
 # Bad input: exit 2 with file, line, key and reason.
 printf 'seed: 1\nworld: {dimensions: 2, bounds: {min: [0, 0], max: [10, 10]}}\nradio: {frequency_hz: 0}\nnodes: [{name: a, position: [1, 1]}]\n' >"$work/bad.yaml"
 check bad_frequency 2 "$bin" field --scenario "$work/bad.yaml" --out "$work/bad"

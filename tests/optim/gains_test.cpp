@@ -1,6 +1,7 @@
 #include "rftaxis/optim/gains.hpp"
 
 #include "rftaxis/core/error.hpp"
+#include "rftaxis/core/rng.hpp"
 
 #include <gtest/gtest.h>
 
@@ -65,6 +66,40 @@ TEST(CalibrateGains, FollowsSpallsRecipe) {
   EXPECT_DOUBLE_EQ(calibrate_gains(c).h, 0.05);
   c.first_step = 0.0;
   EXPECT_THROW(calibrate_gains(c), Error);
+}
+
+// Two sweeps (x and y) with a linear trend plus i.i.d. N(0, sigma^2): the pooled residual variance
+// over m - 2 degrees of freedom per leg is unbiased, so its mean over K plans is sigma^2 within 4 s.e.
+// (s.e. = sigma^2 sqrt(2 / dof) / sqrt(K), chi-square); a point leg is ignored, a pure trend gives 0.
+TEST(SweepNoiseSigma, PooledResidualVarianceIsUnbiased) {
+  ProbePlan plan;
+  plan.legs.push_back({Eigen::Vector2d(-1, 0), Eigen::Vector2d(1, 0), true, 20});
+  plan.legs.push_back({Eigen::Vector2d(0, -1), Eigen::Vector2d(0, 1), true, 20});
+  plan.legs.push_back({Eigen::Vector2d(0, 0), Eigen::Vector2d(0, 0), false, 20});
+  const double sigma = 3.0;
+  const int m = 20, trials = 400;
+  Rng rng(derive_seed(77, 1));
+  double sum = 0.0;
+  auto observations = [&](double noise) {
+    std::vector<Observation> obs;
+    for (int l = 0; l < 3; ++l)
+      for (int j = 0; j < m; ++j) {
+        const double s = -1.0 + 2.0 * j / (m - 1);
+        const Eigen::Vector2d at = l == 0 ? Eigen::Vector2d(s, 0.3) : l == 1 ? Eigen::Vector2d(0.3, s) : Eigen::Vector2d(0, 0);
+        obs.push_back({l, at, -50.0 + 2.0 * at.x() - 1.5 * at.y() + noise * rng.normal() + (l == 2 ? 40.0 * j : 0.0)});
+      }
+    return obs;
+  };
+  for (int t = 0; t < trials; ++t) {
+    const double s = sweep_noise_sigma(plan, observations(sigma));
+    sum += s * s;
+  }
+  const double dof = 2.0 * (m - 2), se = sigma * sigma * std::sqrt(2.0 / dof) / std::sqrt(static_cast<double>(trials));
+  EXPECT_NEAR(sum / trials, sigma * sigma, 4 * se);
+  EXPECT_NEAR(sweep_noise_sigma(plan, observations(0.0)), 0.0, 1e-6);
+  ProbePlan points;
+  points.legs.push_back(plan.legs[2]);
+  EXPECT_TRUE(std::isnan(sweep_noise_sigma(points, observations(sigma))));
 }
 
 TEST(GradientMagnitude, NormOfTheMeanOfValidEstimates) {

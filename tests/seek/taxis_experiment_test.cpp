@@ -210,6 +210,52 @@ TEST(TaxisExperiment, ContinuousPeakFitPutsTheEstimateOnTheNode) {
   EXPECT_LE(misses, quantile) << misses << " of " << n << " estimates farther than r/2";
 }
 
+// gains: calibrate without the oracle: the robot estimates its own noise as the sample s.d. of 30
+// packets heard standing at its start. With Gaussian noise and no rounding (n - 1) s^2 / sigma^2 is
+// chi-square with n - 1 degrees of freedom, so over K episodes the mean of s^2 is sigma^2 within
+// 4 s.e. = 4 sigma^2 sqrt(2 / (n - 1)) / sqrt(K). The calibrated run must also work end to end.
+TEST(TaxisExperiment, CalibrationEstimatesTheNoiseItself) {
+  for (const double sigma : {2.0, 6.0}) {
+    const auto s = room({{"taxis.gains", "calibrate"},
+                         {"taxis.estimator", "central_difference"},
+                         {"taxis.iterations", "2"},
+                         {"radio.quantization_db", "0"},
+                         {"radio.noise_sigma_db", std::to_string(sigma)}});
+    const std::uint64_t k = 80;
+    double sum_s2 = 0.0;
+    MonteCarloOptions o;
+    o.runs = k;
+    o.seed = testing_seed(s.seed);
+    o.threads = 2;
+    o.on_result = [&](const EpisodeResult& r) {
+      ASSERT_TRUE(std::isfinite(r.noise_sigma_db));
+      sum_s2 += r.noise_sigma_db * r.noise_sigma_db;
+    };
+    run_monte_carlo(s, o);
+    const double n = 30, se = sigma * sigma * std::sqrt(2.0 / (n - 1)) / std::sqrt(static_cast<double>(k));
+    EXPECT_NEAR(sum_s2 / static_cast<double>(k), sigma * sigma, 4 * se) << "true sigma " << sigma << " dB";
+  }
+}
+
+// End to end, gains: calibrate with the linear fit on the ground in multipath. Standing still the
+// robot measures only its receiver's noise, but the fading, frozen in space (5.6 dB s.d. in dB),
+// is what a sweep of 2h fits through; calibrating h on the receiver noise alone made success fall
+// as that noise fell (0.795, 0.465, 0.34 at 6, 2, 0 dB, 200 episodes). The robot now also measures
+// the scatter about the trend along its calibration sweeps and calibrates on the larger: success at
+// 0 dB receiver noise must not fall below success at 6 dB by more than 3 binomial s.e.
+TEST(TaxisExperiment, CalibratedLinearFitDoesNotDependOnTheReceiverNoise) {
+  auto at = [](double sigma) {
+    auto s = room({{"taxis.gains", "calibrate"},
+                   {"taxis.estimator", "linear_fit"},
+                   {"radio.noise_sigma_db", std::to_string(sigma)}});
+    s.seed = testing_seed(s.seed);
+    return run(s, kRuns);
+  };
+  const auto quiet = at(0.0), noisy = at(6.0);
+  EXPECT_GT(quiet.success_rate() - noisy.success_rate(), -3 * experiment::success_rate_se_difference(quiet, noisy))
+      << "success at 0 dB " << quiet.success_rate() << ", at 6 dB " << noisy.success_rate();
+}
+
 TEST(Quantiles, ExactMedianAndInfinity) {
   Quantiles q;
   for (double v : {3.0, 1.0, 2.0, std::numeric_limits<double>::infinity()}) q.add(v);

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <optional>
 #include <ostream>
+#include <string>
 #include <vector>
 
 #include "rftaxis/experiment/scenario.hpp"
@@ -32,7 +33,12 @@ std::vector<FieldRow> survey(const radio::Channel& channel, const radio::Measure
                              const std::vector<Vec3>& points, const std::vector<std::uint32_t>& nodes,
                              bool measure, std::uint64_t sensor_seed);
 
-/// CSV with header x_m,y_m[,z_m],node,mean_dbm,received_dbm[,measured_dbm] (empty = lost).
+/// The shortest decimal text that reads back as exactly `value` (std::to_chars): CSV numbers that
+/// lose nothing, so a field output can be compared with an episode's readings to the last bit.
+std::string round_trip(double value);
+
+/// CSV with header x_m,y_m[,z_m],node,mean_dbm,received_dbm[,measured_dbm] (empty = lost), every
+/// number in round_trip() form.
 void write_csv(std::ostream& out, const radio::Channel& channel, const std::vector<FieldRow>& rows, int dims,
                bool measured);
 

@@ -32,6 +32,8 @@ struct EpisodeResult {
   bool arrived = false;          ///< the robot declared it is there (continuous: arrival; SA: stopping rule)
   double uncertainty_m = 0.0;    ///< continuous: its uncertainty radius
   int rejected_peaks = 0;        ///< continuous: peaks its check rejected (escapes)
+  double noise_sigma_db = std::numeric_limits<double>::quiet_NaN();  ///< gains: calibrate: the robot's own noise estimate
+  double sweep_noise_sigma_db = std::numeric_limits<double>::quiet_NaN();  ///< ... and along its sweeps
   /// Noise-free steepest ascent of the large-scale field from the start reaches the optimum (the
   /// world has no local peak trapping a perfect local taxis): seek::large_scale_ascent_end.
   bool ascent_reaches = false;
@@ -64,6 +66,7 @@ struct Trace {
     std::uint32_t node;
     double rssi_dbm;
     Vec3 odometry;
+    Vec3 true_position;  ///< where the antenna really was (the simulator's truth, for analysis)
   };
   std::vector<Move> moves;
   std::vector<Iterate> iterates;

@@ -51,6 +51,13 @@ struct GainCalibration {
 /// length scale, so we use norms. Throws rftaxis::Error on invalid inputs.
 GainSchedule calibrate_gains(const GainCalibration& c);
 
+/// The noise a sweep sees: the pooled standard deviation of the observations about a straight
+/// line fitted along each sweep leg of `plan` (residual sum of squares over m_l - 2 degrees of
+/// freedom, summed over the legs with at least 3 observations). On a robot this is the receiver
+/// noise plus whatever else varies along the path at scales shorter than the sweep (frozen
+/// multipath fading, which standing still never shows). NaN when no leg has 3 observations.
+double sweep_noise_sigma(const ProbePlan& plan, std::span<const Observation> observations);
+
 /// |g0| as Spall suggests: the norm of the mean of several gradient estimates taken at x_0
 /// (averaging shrinks the perturbation and noise inflation of a single SPSA estimate, whose
 /// norm is ~sqrt(p) times too big). Invalid estimates are skipped; throws rftaxis::Error when

@@ -61,6 +61,9 @@ class SimulatedRobot final : public Drive, public RssiSource {
   /// Called after every move with (time, true position, odometry) for traces; may be empty.
   using MoveObserver = std::function<void(double, const Vec3&, const Vec3&)>;
   void set_move_observer(MoveObserver observer) { observer_ = std::move(observer); }
+  /// Called for every packet received, with where the antenna really was (hover jitter included).
+  using PacketObserver = std::function<void(const RssiReading&, const Vec3& antenna)>;
+  void set_packet_observer(PacketObserver observer) { packet_observer_ = std::move(observer); }
 
  private:
   struct Knot {  // the path is piecewise linear between knots
@@ -76,6 +79,7 @@ class SimulatedRobot final : public Drive, public RssiSource {
   Rng motor_rng_, sensor_rng_;
   TrueState truth_;
   Vec3 odometry_ = Vec3::Zero();
+  PacketObserver packet_observer_;
   double clock_s_ = 0.0;
   std::deque<Knot> path_;
   std::vector<double> next_packet_s_;  // per node

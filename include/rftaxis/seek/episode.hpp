@@ -62,6 +62,9 @@ struct EpisodeSummary {
   std::string termination;
   optim::GainSchedule gains_used;
   double noise_sigma_db = 0;  ///< calibration: the noise the robot estimated standing at its start (NaN: none)
+  /// calibration, sweeps (linear fit): the scatter about the trend along its calibration sweeps,
+  /// fading included (optim::sweep_noise_sigma; NaN: no sweep). It calibrates on the larger.
+  double sweep_noise_sigma_db = 0;
   bool arrived = false;       ///< the robot declared it is there (continuous: arrival; SA: stopping rule)
   double uncertainty_m = 0;   ///< continuous: radius of the estimate
   int rejected_peaks = 0;     ///< continuous: peaks its check rejected
