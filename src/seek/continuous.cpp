@@ -1,5 +1,6 @@
 #include "rftaxis/seek/continuous.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <deque>
@@ -143,242 +144,414 @@ std::optional<double> peak_prominence_db(std::span<const optim::PlaneSample> sam
   return inner / static_cast<double>(n_inner) - highest;
 }
 
-ContinuousResult run_continuous(const Objective& objective, const ContinuousOptions& o, robot::Drive& drive,
-                                robot::RssiSource& source, Rng& rng, const std::function<void(const VecN&)>& on_position) {
-  o.validate();
-  const int p = drive.dimensions();
-  const double ascend = sense(objective) == optim::Sense::kMaximize ? 1.0 : -1.0;
-  const bool check_peaks = o.min_prominence_db > 0.0;
-  const bool remember = check_peaks || o.fit_peak;  // keep the last history_m of samples
-  VecN heading = random_unit(p, rng);
-  std::deque<WindowSample> window, history;
-  std::vector<robot::RssiReading> readings;
-  std::vector<optim::Observation> obs;
-  ContinuousResult out;
-  out.prominence_db = std::numeric_limits<double>::quiet_NaN();
-  double path = 0.0, phase = 0.0, last_pass_path = 0.0;
-  VecN last_pass_position = VecN::Zero(p);
-  int k = 0;
+namespace {
+
+// The continuous-taxis controller of one run (docs/continuous.md), its state in members. Each
+// control period run() moves one step (weaving while it seeks or orbits, straight along a scripted
+// leg), hears the packets of that step and slides its windows, then acts on its phase:
+//   seek:     fit the window's plane, steer toward its gradient, count passes over the optimum,
+//             declare arrival once the turning circle is small enough;
+//   orbit:    orbit on for estimate_path_m, then judge the orbit's centroid;
+//   scripted: a ring driven around a candidate (then judge it again), or an escape leg.
+// judge() is the peak check: accept the candidate, drive its ring, or reject it and escape.
+class ContinuousTaxis {
+ public:
+  ContinuousTaxis(const Objective& objective, const ContinuousOptions& options, robot::Drive& drive,
+                  robot::RssiSource& source, Rng& rng, const std::function<void(const VecN&)>& on_position);
+
+  ContinuousResult run();
+
+ private:
   // Seek: follow the gradient. Orbit: declared arrival, orbiting on to estimate the peak.
-  // Scripted: drive through `waypoints` without weaving (the ring of a peak check, an escape leg).
-  enum class Mode { kSeek, kOrbit, kScripted } mode = Mode::kSeek;
-  std::deque<VecN> waypoints;
-  bool verifying = false;  // the scripted leg is a ring around `candidate`
-  VecN candidate;
-  std::vector<Peak> rejected;
-  double arrival_path = 0.0;
-  std::deque<std::pair<double, VecN>> recent;  // (path, position) orbited after arrival
-  std::deque<std::pair<double, VecN>> trail;   // the last window of path (no arrival: the estimate)
-  bool accepted = false;
-  auto restart_from = [&](const VecN& from) {  // reject the peak at `from`: escape, then seek anew
-    const VecN d = escape_direction(history, from, o.escape_m, rng);
-    waypoints = {from + o.escape_m * d};
-    verifying = false;
-    mode = Mode::kScripted;
-    k = 0;
-    recent.clear();
-  };
-  // The orbit centred on `centre` is done (or its ring was driven): accept or reject the peak.
-  auto heard_samples = [&] {
-    std::vector<optim::PlaneSample> heard;
-    heard.reserve(history.size());
-    for (const auto& h : history) heard.push_back(h.sample);
-    return heard;
-  };
-  // Accept the peak at `candidate`: the estimate is the fitted node position where the fit holds.
-  auto accept = [&](std::span<const optim::PlaneSample> heard) {
-    if (o.fit_peak) {
-      PeakFitOptions fo;
-      fo.core_radii_m = o.peak_core_radii_m;
-      fo.radius_m = 4.0 * o.prominence_radius_m / 3.0;
-      if (const auto fit = fit_log_distance_peak(heard, candidate, fo)) candidate = fit->position;
-    }
-    return accepted = true;
-  };
-  auto judge = [&](const VecN& centre) {
-    const auto heard = heard_samples();
-    if (!check_peaks) return accept(heard);
-    const auto prom = peak_prominence_db(heard, centre, o.prominence_radius_m, o.min_ring_packets, ascend);
-    if (!prom && !verifying) {  // too little heard around it: drive the ring, then judge again
-      candidate = centre;
-      // A horizontal ring (x-y plane; at the centre's altitude in 3D), entered along the heading.
-      const double start = std::atan2(heading.y(), heading.x());
-      waypoints.clear();
-      for (int i = 0; i <= 24; ++i) {
-        const double a = start + 2.0 * kPi * i / 24.0;
-        VecN w = centre;
-        w.x() += o.prominence_radius_m * std::cos(a);
-        w.y() += o.prominence_radius_m * std::sin(a);
-        waypoints.push_back(w);
-      }
-      waypoints.push_back(centre);
-      verifying = true;
-      mode = Mode::kScripted;
-      return false;
-    }
-    const double value = prom.value_or(-std::numeric_limits<double>::infinity());
-    if (value >= o.min_prominence_db) {
-      out.prominence_db = value;
-      candidate = centre;
-      return accept(heard);
-    }
-    rejected.push_back({centre, prom ? value : std::numeric_limits<double>::quiet_NaN()});
-    ++out.rejected_peaks;
-    restart_from(centre);
-    return false;
-  };
+  // Scripted: drive through `waypoints_` without weaving (the ring of a peak check, an escape leg).
+  enum class Mode { kSeek, kOrbit, kScripted };
+
+  // The control step.
+  void schedule();
+  void move();
+  void drive_weave();
+  void drive_scripted();
+  void hear();
+  void update_window();
+  bool out_of_budget() const;
+  // The phases.
+  bool end_scripted_leg();
+  bool orbit();
+  void fit_and_steer();
+  void count_passes(const optim::PlaneFit& fit);
+  void count_lingering();
+  void maybe_arrive();
+  bool near_rejected(const VecN& centre) const;
+  // The peak check and its outcomes.
+  bool judge();
+  void plan_ring();
+  bool accept(std::span<const optim::PlaneSample> heard);
+  void escape_from(const VecN& from);
+  std::vector<optim::PlaneSample> heard_samples() const;
+  // The end of the run.
+  VecN final_estimate() const;
+  void stop_at(const VecN& estimate);
+  ContinuousResult report();
+
+  // Fixed for the run.
+  const Objective& objective_;
+  const ContinuousOptions& o_;
+  robot::Drive& drive_;
+  robot::RssiSource& source_;
+  Rng& rng_;
+  const std::function<void(const VecN&)>& on_position_;
+  const int p_;             // dimensions
+  const double ascend_;     // +1 maximise, -1 minimise
+  const bool check_peaks_;  // min_prominence_db > 0
+  const bool remember_;     // keep the last history_m of samples (peak check, peak fit)
+
+  // This step's scale c_k = max((k+1)^-alpha_c, min_scale), from k at the step's start.
+  double speed_mps_ = 0.0, amplitude_m_ = 0.0, period_m_ = 0.0, window_m_ = 0.0;
+
+  // Motion.
+  Mode mode_ = Mode::kSeek;
+  VecN heading_;                // unit, odometry frame
+  VecN here_;                   // odometry after this step's move
+  double path_ = 0.0;           // odometry path driven
+  double phase_ = 0.0;          // of the weave [rad]
+  std::deque<VecN> waypoints_;  // of the scripted leg
+
+  // What was heard.
+  std::vector<robot::RssiReading> readings_;
+  std::vector<optim::Observation> obs_;
+  std::deque<WindowSample> window_;            // the last window_m_ of path: the plane fit's samples
+  std::deque<WindowSample> history_;           // the last history_m (when remember_)
+  std::deque<std::pair<double, VecN>> trail_;  // (path, position) of the last window (no arrival: the estimate)
+
+  // Passes over the optimum.
+  int k_ = 0;
+  double last_pass_path_ = 0.0;
+  VecN last_pass_position_;
+
+  // Arrival and the peak check.
+  double arrival_path_ = 0.0;
+  std::deque<std::pair<double, VecN>> recent_;  // (path, position) orbited after arrival
+  VecN candidate_;                              // the peak being judged (accepted: the estimate)
+  bool verifying_ = false;                      // the scripted leg is a ring around candidate_
+  bool accepted_ = false;
+  std::vector<Peak> rejected_;
+
+  ContinuousResult out_;
+};
+
+ContinuousTaxis::ContinuousTaxis(const Objective& objective, const ContinuousOptions& options, robot::Drive& drive,
+                                 robot::RssiSource& source, Rng& rng,
+                                 const std::function<void(const VecN&)>& on_position)
+    : objective_(objective),
+      o_(options),
+      drive_(drive),
+      source_(source),
+      rng_(rng),
+      on_position_(on_position),
+      p_(drive.dimensions()),
+      ascend_(sense(objective) == optim::Sense::kMaximize ? 1.0 : -1.0),
+      check_peaks_(options.min_prominence_db > 0.0),
+      remember_(check_peaks_ || options.fit_peak),
+      heading_(random_unit(p_, rng)),
+      last_pass_position_(VecN::Zero(p_)) {
+  out_.prominence_db = std::numeric_limits<double>::quiet_NaN();
+}
+
+ContinuousResult ContinuousTaxis::run() {
   for (;;) {
-    const double c = std::max(std::pow(static_cast<double>(k + 1), -o.alpha_c), o.min_scale);
-    const double v = o.speed_mps * c, amplitude = o.weave_amplitude_m * c, period = o.weave_period_m * c;
-    const double window_m = std::max(o.window_m * c, o.min_window_m);
-    const VecN before = drive.odometry();
-    if (mode == Mode::kScripted) {
-      // Straight toward the next waypoint at cruise speed; a waypoint the robot cannot reach
-      // (it was stopped: odometry did not follow the command) is dropped.
-      const double ds = o.speed_mps * o.control_period_s;
-      const VecN to = waypoints.front() - before;
-      const double step = std::min(ds, to.norm());
-      if (step > 1e-9) {
-        heading = to / to.norm();
-        drive.move_by(step * heading);
-        path += step;
-      }
-      const double moved = (drive.odometry() - before).norm();
-      if (to.norm() <= ds || moved < 0.5 * step) waypoints.pop_front();
-    } else {
-      // Drive one control step: heading plus the derivative of the lateral weave.
-      const double ds = v * o.control_period_s;
-      const auto perp = perpendiculars(heading);
-      VecN dir = heading;
-      const double slope = 2.0 * kPi * amplitude / period;
-      dir += slope * std::cos(phase) * perp[0];
-      if (perp.size() > 1) dir += slope * std::sin(phase) * perp[1];  // helix in 3D
-      dir /= dir.norm();
-      drive.move_by(ds * dir);
-      phase += 2.0 * kPi * ds / period;
-      path += ds;
+    schedule();
+    move();
+    hear();
+    update_window();
+    const bool spent = out_of_budget();
+    if (mode_ == Mode::kScripted) {
+      if (waypoints_.empty() && end_scripted_leg()) break;  // the ring's candidate accepted
+    } else if (mode_ == Mode::kOrbit && orbit()) {
+      if (judge()) break;
+    } else if (static_cast<int>(window_.size()) >= o_.min_packets) {
+      fit_and_steer();
+      count_lingering();
+      maybe_arrive();
     }
-    const VecN here = drive.odometry();
-    if (on_position) on_position(here);
-    // Every packet heard on the way is an observation at its odometry position.
-    readings.clear();
-    source.poll(drive.now_s(), readings);
-    obs.clear();
-    append_observations(objective, readings, 0, 1.0 / o.packet_rate_hz,
-                        [&](double t) { return Eigen::VectorXd(drive.odometry_at(t)); }, obs);
-    for (auto& ob : obs) {
-      if (remember) history.push_back({path, {ob.offset, ob.value}});
-      window.push_back({path, {std::move(ob.offset), ob.value}});
-    }
-    out.packets_used += static_cast<long>(obs.size());
-    while (!window.empty() && window.front().path_m < path - window_m) window.pop_front();
-    while (!history.empty() && history.front().path_m < path - o.history_m) history.pop_front();
-    trail.emplace_back(path, here);
-    while (!trail.empty() && trail.front().first < path - window_m) trail.pop_front();
-    const bool out_of_budget = path >= o.max_path_m || (o.time_budget_s > 0 && drive.now_s() >= o.time_budget_s);
-    if (mode == Mode::kScripted) {
-      if (waypoints.empty()) {
-        if (verifying) {
-          if (judge(candidate)) break;
-        } else {
-          mode = Mode::kSeek;  // escape leg done: seek anew from here, heading on
-          last_pass_path = path;
-        }
-      }
-      if (out_of_budget) break;
-      continue;
-    }
-    if (mode == Mode::kOrbit) {
-      // Orbit on for estimate_path_m, recording where it goes: the centroid of that orbit is
-      // the estimate (the orbit circles the optimum; inside a flat top it wanders over it).
-      recent.emplace_back(path, here);
-      if (path - arrival_path >= o.estimate_path_m) {
-        candidate = centroid_of(recent, p);
-        if (judge(candidate)) break;
-        if (out_of_budget) break;
-        continue;
-      }
-    }
-    if (static_cast<int>(window.size()) >= o.min_packets) {
-      std::vector<optim::PlaneSample> samples;
-      samples.reserve(window.size());
-      for (const auto& w : window) samples.push_back(w.sample);
-      const auto fit = optim::fit_plane(samples);
-      if (fit && fit->gradient.allFinite() && fit->gradient.norm() > 0.0) {
-        const VecN desired = ascend * fit->gradient / fit->gradient.norm();
-        // Passed the optimum: the along-track slope (the best-determined component, the path
-        // spans the whole window along it) is significantly downhill. Once per half window.
-        const double along = ascend * fit->gradient.dot(heading);
-        // The fit's covariance treats packets as independent; along a ground path the fading is
-        // correlated over ~lambda/2, so only about path/(lambda/2) of them are: inflate the s.e.
-        const double window_path = window.back().path_m - window.front().path_m;
-        const double independent = std::max(1.0, window_path / o.decorrelation_m);
-        const double inflation = std::sqrt(std::max(1.0, static_cast<double>(window.size()) / independent));
-        const double se_along = inflation * std::sqrt(std::max(0.0, heading.dot(fit->covariance * heading)));
-        if (mode == Mode::kSeek && along < -2.0 * se_along && path - last_pass_path > 0.5 * window_m) {
-          // Passes around one optimum come close together; a pass far from the previous one
-          // (a wall's shadow edge, a shadowing bump left behind) starts the count again.
-          const bool near_last = k > 0 && (here - last_pass_position).norm() <= o.window_m;
-          k = near_last ? k + 1 : 1;
-          last_pass_path = path;
-          last_pass_position = here;
-        }
-        heading = turn_toward(heading, desired, o.max_turn_rate_radps * o.control_period_s);
-      }
-      // Lingering: after a pass, a whole window of path driven without leaving the pass's
-      // neighbourhood also counts (inside a flat top no slope is significant enough to flip).
-      if (mode == Mode::kSeek && k >= 1 && path - last_pass_path >= window_m &&
-          (here - last_pass_position).norm() <= window_m) {
-        ++k;
-        last_pass_path = path;
-      }
-      const double turning_radius = v / o.max_turn_rate_radps;
-      if (mode == Mode::kSeek && k >= o.min_passes && turning_radius < 0.5 * o.arrival_radius_m) {
-        // Back at a peak already rejected: escape again without orbiting it.
-        const VecN here_centre = centroid_of(trail, p);
-        bool known = false;
-        for (const auto& r : rejected)
-          known = known || ((r.centre - here_centre).norm() <= o.prominence_radius_m / 3.0 &&
-                            !(r.prominence_db >= 0.5 * o.min_prominence_db));
-        if (known) {
-          restart_from(here_centre);
-        } else {
-          mode = Mode::kOrbit;
-          arrival_path = path;
-        }
-      }
-    }
-    if (out_of_budget) break;
+    if (spent) break;
   }
-  VecN estimate;
-  if (accepted || verifying) {
-    estimate = candidate;
-  } else if (mode == Mode::kOrbit) {
-    estimate = centroid_of(recent, p);
-  } else if (!rejected.empty()) {
-    // Budget spent on rejected peaks only: report the most prominent one.
-    const Peak* best = &rejected.front();
-    for (const auto& r : rejected)
-      if (!(r.prominence_db <= best->prominence_db)) best = &r;
-    estimate = best->centre;
+  return report();
+}
+
+// ---- The control step.
+
+void ContinuousTaxis::schedule() {
+  const double c = std::max(std::pow(static_cast<double>(k_ + 1), -o_.alpha_c), o_.min_scale);
+  speed_mps_ = o_.speed_mps * c;
+  amplitude_m_ = o_.weave_amplitude_m * c;
+  period_m_ = o_.weave_period_m * c;
+  window_m_ = std::max(o_.window_m * c, o_.min_window_m);
+}
+
+void ContinuousTaxis::move() {
+  if (mode_ == Mode::kScripted) {
+    drive_scripted();
   } else {
-    estimate = centroid_of(trail, p);
+    drive_weave();
   }
-  const auto& spread_of = (accepted || mode == Mode::kOrbit) && !recent.empty() ? recent : trail;
+  here_ = drive_.odometry();
+  if (on_position_) on_position_(here_);
+}
+
+// One control step: heading plus the derivative of the lateral weave (a helix in 3D).
+void ContinuousTaxis::drive_weave() {
+  const double ds = speed_mps_ * o_.control_period_s;
+  const auto perp = perpendiculars(heading_);
+  VecN dir = heading_;
+  const double slope = 2.0 * kPi * amplitude_m_ / period_m_;
+  dir += slope * std::cos(phase_) * perp[0];
+  if (perp.size() > 1) dir += slope * std::sin(phase_) * perp[1];
+  dir /= dir.norm();
+  drive_.move_by(ds * dir);
+  phase_ += 2.0 * kPi * ds / period_m_;
+  path_ += ds;
+}
+
+// Straight toward the next waypoint at cruise speed; a waypoint the robot cannot reach (it was
+// stopped: odometry did not follow the command) is dropped.
+void ContinuousTaxis::drive_scripted() {
+  const VecN before = drive_.odometry();
+  const double ds = o_.speed_mps * o_.control_period_s;
+  const VecN to = waypoints_.front() - before;
+  const double step = std::min(ds, to.norm());
+  if (step > 1e-9) {
+    heading_ = to / to.norm();
+    drive_.move_by(step * heading_);
+    path_ += step;
+  }
+  const double moved = (drive_.odometry() - before).norm();
+  if (to.norm() <= ds || moved < 0.5 * step) waypoints_.pop_front();
+}
+
+// Every packet heard on the way is an observation at its odometry position.
+void ContinuousTaxis::hear() {
+  readings_.clear();
+  source_.poll(drive_.now_s(), readings_);
+  obs_.clear();
+  append_observations(
+      objective_, readings_, 0, 1.0 / o_.packet_rate_hz,
+      [this](double t) { return Eigen::VectorXd(drive_.odometry_at(t)); }, obs_);
+  for (auto& ob : obs_) {
+    if (remember_) history_.push_back({path_, {ob.offset, ob.value}});
+    window_.push_back({path_, {std::move(ob.offset), ob.value}});
+  }
+  out_.packets_used += static_cast<long>(obs_.size());
+}
+
+void ContinuousTaxis::update_window() {
+  while (!window_.empty() && window_.front().path_m < path_ - window_m_) window_.pop_front();
+  while (!history_.empty() && history_.front().path_m < path_ - o_.history_m) history_.pop_front();
+  trail_.emplace_back(path_, here_);
+  while (!trail_.empty() && trail_.front().first < path_ - window_m_) trail_.pop_front();
+}
+
+bool ContinuousTaxis::out_of_budget() const {
+  return path_ >= o_.max_path_m || (o_.time_budget_s > 0 && drive_.now_s() >= o_.time_budget_s);
+}
+
+// ---- The phases.
+
+// The scripted leg is driven. A ring: judge its candidate again (true: accepted). An escape leg:
+// seek anew from here, heading on.
+bool ContinuousTaxis::end_scripted_leg() {
+  if (verifying_) return judge();
+  mode_ = Mode::kSeek;
+  last_pass_path_ = path_;
+  return false;
+}
+
+// Orbit on for estimate_path_m, recording where it goes: the centroid of that orbit is the
+// candidate (the orbit circles the optimum; inside a flat top it wanders over it). True when done.
+bool ContinuousTaxis::orbit() {
+  recent_.emplace_back(path_, here_);
+  if (path_ - arrival_path_ < o_.estimate_path_m) return false;
+  candidate_ = centroid_of(recent_, p_);
+  return true;
+}
+
+// Fit a plane to the window and turn toward its gradient at the bounded rate (no usable fit: hold
+// the heading). While seeking, the fit also says whether the robot has passed the optimum.
+void ContinuousTaxis::fit_and_steer() {
+  std::vector<optim::PlaneSample> samples;
+  samples.reserve(window_.size());
+  for (const auto& w : window_) samples.push_back(w.sample);
+  const auto fit = optim::fit_plane(samples);
+  if (!fit || !fit->gradient.allFinite() || !(fit->gradient.norm() > 0.0)) return;
+  const VecN desired = ascend_ * fit->gradient / fit->gradient.norm();
+  if (mode_ == Mode::kSeek) count_passes(*fit);
+  heading_ = turn_toward(heading_, desired, o_.max_turn_rate_radps * o_.control_period_s);
+}
+
+// Passed the optimum: the along-track slope (the best-determined component, the path spans the
+// whole window along it) is significantly downhill. Once per half window.
+void ContinuousTaxis::count_passes(const optim::PlaneFit& fit) {
+  const double along = ascend_ * fit.gradient.dot(heading_);
+  // The fit's covariance treats packets as independent; along a ground path the fading is
+  // correlated over ~lambda/2, so only about path/(lambda/2) of them are: inflate the s.e.
+  const double window_path = window_.back().path_m - window_.front().path_m;
+  const double independent = std::max(1.0, window_path / o_.decorrelation_m);
+  const double inflation = std::sqrt(std::max(1.0, static_cast<double>(window_.size()) / independent));
+  const double se_along = inflation * std::sqrt(std::max(0.0, heading_.dot(fit.covariance * heading_)));
+  if (along < -2.0 * se_along && path_ - last_pass_path_ > 0.5 * window_m_) {
+    // Passes around one optimum come close together; a pass far from the previous one (a wall's
+    // shadow edge, a shadowing bump left behind) starts the count again.
+    const bool near_last = k_ > 0 && (here_ - last_pass_position_).norm() <= o_.window_m;
+    k_ = near_last ? k_ + 1 : 1;
+    last_pass_path_ = path_;
+    last_pass_position_ = here_;
+  }
+}
+
+// Lingering: after a pass, a whole window of path driven without leaving the pass's neighbourhood
+// also counts (inside a flat top no slope is significant enough to flip).
+void ContinuousTaxis::count_lingering() {
+  if (mode_ == Mode::kSeek && k_ >= 1 && path_ - last_pass_path_ >= window_m_ &&
+      (here_ - last_pass_position_).norm() <= window_m_) {
+    ++k_;
+    last_pass_path_ = path_;
+  }
+}
+
+// Enough passes and a turning circle below half the arrival radius: orbit (or, back at a peak
+// already rejected, escape again without orbiting it).
+void ContinuousTaxis::maybe_arrive() {
+  const double turning_radius = speed_mps_ / o_.max_turn_rate_radps;
+  if (!(mode_ == Mode::kSeek && k_ >= o_.min_passes && turning_radius < 0.5 * o_.arrival_radius_m)) return;
+  const VecN here_centre = centroid_of(trail_, p_);
+  if (near_rejected(here_centre)) {
+    escape_from(here_centre);
+  } else {
+    mode_ = Mode::kOrbit;
+    arrival_path_ = path_;
+  }
+}
+
+// A rejected peak within R/3 of `centre` that was not nearly prominent enough.
+bool ContinuousTaxis::near_rejected(const VecN& centre) const {
+  return std::any_of(rejected_.begin(), rejected_.end(), [&](const Peak& r) {
+    return (r.centre - centre).norm() <= o_.prominence_radius_m / 3.0 &&
+           !(r.prominence_db >= 0.5 * o_.min_prominence_db);
+  });
+}
+
+// ---- The peak check and its outcomes.
+
+// The orbit around candidate_ is done (or its ring was driven): accept the peak (true), drive the
+// ring first, or reject it and escape.
+bool ContinuousTaxis::judge() {
+  const auto heard = heard_samples();
+  if (!check_peaks_) return accept(heard);
+  const auto prom = peak_prominence_db(heard, candidate_, o_.prominence_radius_m, o_.min_ring_packets, ascend_);
+  if (!prom && !verifying_) {  // too little heard around it: drive the ring, then judge again
+    plan_ring();
+    return false;
+  }
+  const double value = prom.value_or(-std::numeric_limits<double>::infinity());
+  if (value >= o_.min_prominence_db) {
+    out_.prominence_db = value;
+    return accept(heard);
+  }
+  rejected_.push_back({candidate_, prom ? value : std::numeric_limits<double>::quiet_NaN()});
+  ++out_.rejected_peaks;
+  escape_from(candidate_);
+  return false;
+}
+
+// A horizontal ring of radius R around candidate_ (x-y plane; at its altitude in 3D), entered
+// along the heading, then back to the centre.
+void ContinuousTaxis::plan_ring() {
+  const double start = std::atan2(heading_.y(), heading_.x());
+  waypoints_.clear();
+  for (int i = 0; i <= 24; ++i) {
+    const double a = start + 2.0 * kPi * i / 24.0;
+    VecN w = candidate_;
+    w.x() += o_.prominence_radius_m * std::cos(a);
+    w.y() += o_.prominence_radius_m * std::sin(a);
+    waypoints_.push_back(w);
+  }
+  waypoints_.push_back(candidate_);
+  verifying_ = true;
+  mode_ = Mode::kScripted;
+}
+
+// Accept the peak at candidate_: the estimate is the fitted node position where the fit holds.
+bool ContinuousTaxis::accept(std::span<const optim::PlaneSample> heard) {
+  if (o_.fit_peak) {
+    PeakFitOptions fo;
+    fo.core_radii_m = o_.peak_core_radii_m;
+    fo.radius_m = 4.0 * o_.prominence_radius_m / 3.0;
+    if (const auto fit = fit_log_distance_peak(heard, candidate_, fo)) candidate_ = fit->position;
+  }
+  return accepted_ = true;
+}
+
+// Reject the peak at `from`: a straight leg toward the least-visited direction, then seek anew.
+void ContinuousTaxis::escape_from(const VecN& from) {
+  const VecN d = escape_direction(history_, from, o_.escape_m, rng_);
+  waypoints_ = {from + o_.escape_m * d};
+  verifying_ = false;
+  mode_ = Mode::kScripted;
+  k_ = 0;
+  recent_.clear();
+}
+
+std::vector<optim::PlaneSample> ContinuousTaxis::heard_samples() const {
+  std::vector<optim::PlaneSample> heard;
+  heard.reserve(history_.size());
+  for (const auto& h : history_) heard.push_back(h.sample);
+  return heard;
+}
+
+// ---- The end of the run.
+
+VecN ContinuousTaxis::final_estimate() const {
+  if (accepted_ || verifying_) return candidate_;
+  if (mode_ == Mode::kOrbit) return centroid_of(recent_, p_);
+  if (!rejected_.empty()) {
+    // Budget spent on rejected peaks only: report the most prominent one.
+    const Peak* best = &rejected_.front();
+    for (const auto& r : rejected_)
+      if (!(r.prominence_db <= best->prominence_db)) best = &r;
+    return best->centre;
+  }
+  return centroid_of(trail_, p_);
+}
+
+// Stop on the estimate: drive there by odometry.
+void ContinuousTaxis::stop_at(const VecN& estimate) {
+  drive_.move_by(estimate - drive_.odometry());
+  readings_.clear();
+  source_.poll(drive_.now_s(), readings_);
+  if (on_position_) on_position_(drive_.odometry());
+}
+
+ContinuousResult ContinuousTaxis::report() {
+  const VecN estimate = final_estimate();
+  const auto& spread_of = (accepted_ || mode_ == Mode::kOrbit) && !recent_.empty() ? recent_ : trail_;
   double ss = 0.0;
   for (const auto& r : spread_of) ss += (r.second - estimate).squaredNorm();
-  out.arrived = accepted || (!check_peaks && mode == Mode::kOrbit);
-  out.estimate = estimate;
-  out.uncertainty_m = std::sqrt(ss / static_cast<double>(std::max<std::size_t>(spread_of.size(), 1)));
-  out.passes = k;
-  // Stop on the estimate: drive there by odometry.
-  drive.move_by(estimate - drive.odometry());
-  readings.clear();
-  source.poll(drive.now_s(), readings);
-  if (on_position) on_position(drive.odometry());
-  out.time_s = drive.now_s();
-  out.path_m = path;
-  return out;
+  out_.arrived = accepted_ || (!check_peaks_ && mode_ == Mode::kOrbit);
+  out_.estimate = estimate;
+  out_.uncertainty_m = std::sqrt(ss / static_cast<double>(std::max<std::size_t>(spread_of.size(), 1)));
+  out_.passes = k_;
+  stop_at(estimate);
+  out_.time_s = drive_.now_s();
+  out_.path_m = path_;
+  return out_;
+}
+
+}  // namespace
+
+ContinuousResult run_continuous(const Objective& objective, const ContinuousOptions& o, robot::Drive& drive,
+                                robot::RssiSource& source, Rng& rng,
+                                const std::function<void(const VecN&)>& on_position) {
+  o.validate();
+  return ContinuousTaxis(objective, o, drive, source, rng, on_position).run();
 }
 
 }  // namespace rftaxis::seek
