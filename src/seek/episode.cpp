@@ -101,11 +101,8 @@ optim::Estimator make_estimator(const EpisodeOptions& o, double sweep_packets) {
   }
 }
 
-EpisodeSummary run_sa(const Objective& objective, const EpisodeOptions& o, robot::Drive& drive,
-                      robot::RssiSource& source, Rng& rng, const EpisodeObserver& observer) {
-  LegRunner legs(objective, o, drive, source, observer);
-  const int p = drive.dimensions();
-  const VecN start = drive.odometry();
+// The SA loop's options from the episode's (gains: the scenario's, until calibrated).
+optim::SaOptions sa_options_for(const Objective& objective, const EpisodeOptions& o) {
   optim::SaOptions sa_options;
   sa_options.gains = o.gains;
   sa_options.sense = sense(objective);
@@ -116,48 +113,67 @@ EpisodeSummary run_sa(const Objective& objective, const EpisodeOptions& o, robot
   sa_options.max_consecutive_holds = o.max_consecutive_holds;
   sa_options.stop_window = o.stop_window;
   sa_options.stop_drift_ratio = o.stop_drift_ratio;
+  return sa_options;
+}
+
+// Gains from the robot's own measurements at `start`, which it returns to. `noise_sigma_db`: the
+// sample s.d. of the objective over packets heard standing still (floored at min_noise_sigma_db).
+optim::GainSchedule calibrated_gains(LegRunner& legs, const optim::Estimator& estimator, const EpisodeOptions& o, int p,
+                                     const VecN& start, Rng& rng, double& noise_sigma_db) {
+  noise_sigma_db = std::max(legs.standing_noise_sd(o.noise_packets, start), o.min_noise_sigma_db);
+  // Spall (1998): |g0| from a few estimates at x0 with the provisional h, then the recipe.
+  std::vector<optim::Observation> obs;
+  std::vector<optim::GradientEstimate> g0;
+  for (int i = 0; i < 2; ++i) {
+    const optim::ProbePlan plan = optim::plan(estimator, p, o.gains.h, rng);
+    obs.clear();
+    for (std::size_t l = 0; l < plan.legs.size(); ++l) legs.run_leg(plan.legs[l], static_cast<int>(l), start, obs);
+    g0.push_back(optim::estimate(estimator, plan, obs));
+  }
+  legs.go_to(start);
+  optim::GainCalibration c;
+  c.iterations = o.iterations;
+  c.noise_sigma = noise_sigma_db;
+  try {
+    c.gradient_magnitude = optim::gradient_magnitude(g0);
+  } catch (const Error&) {
+    c.gradient_magnitude = 1.0;  // silent start: fall back to 1 dB/m
+  }
+  c.first_step = o.first_step_m;
+  c.min_probe = o.linear_fit ? 3.0 * o.wavelength_m : 0.1;  // a sweep of 2h spans > lambda
+  c.max_probe = 2.0;
+  c.packets_per_point = o.packets_per_probe;
+  c.alpha = o.gains.alpha;
+  c.gamma = o.gains.gamma;
+  return optim::calibrate_gains(c);
+}
+
+// The odometry path length, summed move by move (for the distance budget).
+struct Odometer {
+  explicit Odometer(const robot::Drive& d) : drive(d), last(d.odometry()) {}
+  void track() {
+    distance_m += (drive.odometry() - last).norm();
+    last = drive.odometry();
+  }
+  const robot::Drive& drive;
+  VecN last;
+  double distance_m = 0.0;
+};
+
+EpisodeSummary run_sa(const Objective& objective, const EpisodeOptions& o, robot::Drive& drive,
+                      robot::RssiSource& source, Rng& rng, const EpisodeObserver& observer) {
+  LegRunner legs(objective, o, drive, source, observer);
+  const int p = drive.dimensions();
+  const VecN start = drive.odometry();
+  optim::SaOptions sa_options = sa_options_for(objective, o);
   // A sweep of length 2h at speed v hears about 2h v^-1 rate packets; the plan's hint only.
   const double sweep_packets = 2 * o.gains.h * o.packet_rate_hz / o.speed_mps;
   optim::Estimator estimator = make_estimator(o, sweep_packets);
-  std::vector<optim::Observation> obs;
-
   double noise_sigma_db = std::numeric_limits<double>::quiet_NaN();
-  if (o.calibrate_gains) {
-    // The robot's own noise: the sample s.d. of the objective over packets heard standing still.
-    noise_sigma_db = std::max(legs.standing_noise_sd(o.noise_packets, start), o.min_noise_sigma_db);
-    // Spall (1998): |g0| from a few estimates at x0 with the provisional h, then the recipe.
-    std::vector<optim::GradientEstimate> g0;
-    for (int i = 0; i < 2; ++i) {
-      const optim::ProbePlan plan = optim::plan(estimator, p, o.gains.h, rng);
-      obs.clear();
-      for (std::size_t l = 0; l < plan.legs.size(); ++l) legs.run_leg(plan.legs[l], static_cast<int>(l), start, obs);
-      g0.push_back(optim::estimate(estimator, plan, obs));
-    }
-    legs.go_to(start);
-    optim::GainCalibration c;
-    c.iterations = o.iterations;
-    c.noise_sigma = noise_sigma_db;
-    try {
-      c.gradient_magnitude = optim::gradient_magnitude(g0);
-    } catch (const Error&) {
-      c.gradient_magnitude = 1.0;  // silent start: fall back to 1 dB/m
-    }
-    c.first_step = o.first_step_m;
-    c.min_probe = o.linear_fit ? 3.0 * o.wavelength_m : 0.1;  // a sweep of 2h spans > lambda
-    c.max_probe = 2.0;
-    c.packets_per_point = o.packets_per_probe;
-    c.alpha = o.gains.alpha;
-    c.gamma = o.gains.gamma;
-    sa_options.gains = optim::calibrate_gains(c);
-  }
+  if (o.calibrate_gains) sa_options.gains = calibrated_gains(legs, estimator, o, p, start, rng, noise_sigma_db);
 
   optim::StochasticApproximation sa(estimator, sa_options, Eigen::VectorXd(start));
-  double distance = 0.0;
-  VecN last = drive.odometry();
-  auto track = [&] {
-    distance += (drive.odometry() - last).norm();
-    last = drive.odometry();
-  };
+  Odometer odometer(drive);
   if (observer.on_iterate) observer.on_iterate(0, start);
   // x_k is where the robot really is at the start of iteration k, in its odometry frame: usually
   // the SA iterate, but a move stopped by the world's bounds leaves it short, and probing around a
@@ -165,16 +181,17 @@ EpisodeSummary run_sa(const Objective& objective, const EpisodeOptions& o, robot
   VecN x = start;
   VecN sum_x = VecN::Zero(p);
   int averaged = 0;
-  while (!sa.done() && !over_budget(o, drive, distance)) {
+  std::vector<optim::Observation> obs;
+  while (!sa.done() && !over_budget(o, drive, odometer.distance_m)) {
     const optim::ProbePlan plan = sa.propose(rng);
     obs.clear();
     for (std::size_t l = 0; l < plan.legs.size(); ++l) {
       legs.run_leg(plan.legs[l], static_cast<int>(l), x, obs);
-      track();
+      odometer.track();
     }
     const optim::Step step = sa.update(obs);
     legs.go_to(x + step.displacement);
-    track();
+    odometer.track();
     x = drive.odometry();
     if (!step.held) {
       sum_x += x;
