@@ -61,10 +61,10 @@ struct EpisodeSummary {
   VecN estimate;          ///< reported optimum in the odometry frame (iterate, or its average)
   std::string termination;
   optim::GainSchedule gains_used;
-  double noise_sigma_db = 0;  ///< calibration: the noise the robot estimated standing at its start (NaN: none)
+  double noise_sigma_db = std::numeric_limits<double>::quiet_NaN();  ///< calibration: the noise the robot estimated standing at its start (NaN: none)
   /// calibration, sweeps (linear fit): the scatter about the trend along its calibration sweeps,
   /// fading included (optim::sweep_noise_sigma; NaN: no sweep). It calibrates on the larger.
-  double sweep_noise_sigma_db = 0;
+  double sweep_noise_sigma_db = std::numeric_limits<double>::quiet_NaN();
   bool arrived = false;       ///< the robot declared it is there (continuous: arrival; SA: stopping rule)
   double uncertainty_m = 0;   ///< continuous: radius of the estimate
   int rejected_peaks = 0;     ///< continuous: peaks its check rejected
