@@ -48,7 +48,7 @@ struct ChemotaxisSpec {
 struct ContinuousSpec {
   double window_m = 6.0;       ///< Sliding window of path length used for the plane fit.
   double weave_amplitude_m = 0.2;  ///< lateral excitation (docs/continuous.md, "The weave")
-  double weave_period_m = 6.0;
+  double weave_period_m = 6.0;  ///< chosen on tuning seeds 1000 and 2000 of three worlds (docs/continuous.md)
   double max_turn_rate_radps = 1.0;
   double arrival_radius_m = 0.5;
   /// Peak check (seek only): a node's RSSI drops this much from its orbit to 2-4 m around it.
