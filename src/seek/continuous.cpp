@@ -157,7 +157,8 @@ namespace {
 class ContinuousTaxis {
  public:
   ContinuousTaxis(const Objective& objective, const ContinuousOptions& options, robot::Drive& drive,
-                  robot::RssiSource& source, Rng& rng, const std::function<void(const VecN&)>& on_position);
+                  robot::RssiSource& source, Rng& rng, const std::function<void(const VecN&)>& on_position,
+                  const std::function<void(const robot::RssiReading&, const VecN&)>& on_reading);
 
   ContinuousResult run();
 
@@ -200,6 +201,8 @@ class ContinuousTaxis {
   robot::RssiSource& source_;
   Rng& rng_;
   const std::function<void(const VecN&)>& on_position_;
+  const std::function<void(const robot::RssiReading&, const VecN&)>& on_reading_;
+  void report_readings() const;  // to on_reading_, for traces
   const int p_;             // dimensions
   const double ascend_;     // +1 maximise, -1 minimise
   const bool check_peaks_;  // min_prominence_db > 0
@@ -241,13 +244,15 @@ class ContinuousTaxis {
 
 ContinuousTaxis::ContinuousTaxis(const Objective& objective, const ContinuousOptions& options, robot::Drive& drive,
                                  robot::RssiSource& source, Rng& rng,
-                                 const std::function<void(const VecN&)>& on_position)
+                                 const std::function<void(const VecN&)>& on_position,
+                                 const std::function<void(const robot::RssiReading&, const VecN&)>& on_reading)
     : objective_(objective),
       o_(options),
       drive_(drive),
       source_(source),
       rng_(rng),
       on_position_(on_position),
+      on_reading_(on_reading),
       p_(drive.dimensions()),
       ascend_(sense(objective) == optim::Sense::kMaximize ? 1.0 : -1.0),
       check_peaks_(options.min_prominence_db > 0.0),
@@ -329,9 +334,15 @@ void ContinuousTaxis::drive_scripted() {
 }
 
 // Every packet heard on the way is an observation at its odometry position.
+void ContinuousTaxis::report_readings() const {
+  if (on_reading_)
+    for (const auto& r : readings_) on_reading_(r, drive_.odometry_at(r.time_s));
+}
+
 void ContinuousTaxis::hear() {
   readings_.clear();
   source_.poll(drive_.now_s(), readings_);
+  report_readings();
   obs_.clear();
   append_observations(
       objective_, readings_, 0, 1.0 / o_.packet_rate_hz,
@@ -527,6 +538,7 @@ void ContinuousTaxis::stop_at(const VecN& estimate) {
   drive_.move_by(estimate - drive_.odometry());
   readings_.clear();
   source_.poll(drive_.now_s(), readings_);
+  report_readings();
   if (on_position_) on_position_(drive_.odometry());
 }
 
@@ -549,9 +561,10 @@ ContinuousResult ContinuousTaxis::report() {
 
 ContinuousResult run_continuous(const Objective& objective, const ContinuousOptions& o, robot::Drive& drive,
                                 robot::RssiSource& source, Rng& rng,
-                                const std::function<void(const VecN&)>& on_position) {
+                                const std::function<void(const VecN&)>& on_position,
+                                const std::function<void(const robot::RssiReading&, const VecN&)>& on_reading) {
   o.validate();
-  return ContinuousTaxis(objective, o, drive, source, rng, on_position).run();
+  return ContinuousTaxis(objective, o, drive, source, rng, on_position, on_reading).run();
 }
 
 }  // namespace rftaxis::seek

@@ -277,7 +277,8 @@ EpisodeSummary run_episode(const Objective& objective, const EpisodeOptions& opt
     const auto r = run_continuous(objective, options.continuous, drive, source, perturbation_rng,
                                   [&](const VecN& x) {
                                     if (observer.on_iterate) observer.on_iterate(0, x);
-                                  });
+                                  },
+                                  observer.on_reading);
     EpisodeSummary out;
     out.iterations = r.passes;
     out.packets_used = r.packets_used;

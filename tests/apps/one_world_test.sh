@@ -9,7 +9,7 @@ bin=$1 src=$2 work=$3
 rm -rf "$work" && mkdir -p "$work"
 failures=0 passes=0
 quiet=(--set radio.noise_sigma_db=0 --set radio.quantization_db=0 --set radio.packet_loss=0)
-for case in "office.yaml 0 fdsa" "bridge.yaml 3 chemotaxis" "flying_3d.yaml 1 spsa"; do
+for case in "office.yaml 0 fdsa" "office.yaml 2 continuous" "bridge.yaml 3 chemotaxis" "flying_3d.yaml 1 spsa"; do
   read -r scenario episode algorithm <<<"$case"
   name="${scenario%.yaml}_${episode}_$algorithm"
   common=(--scenario "$src/examples/$scenario" "${quiet[@]}" --set taxis.algorithm="$algorithm" --set taxis.iterations=3)

@@ -79,9 +79,11 @@ struct ContinuousResult {
 std::optional<double> peak_prominence_db(std::span<const optim::PlaneSample> samples, const VecN& centre,
                                          double radius_m, int min_sector, double ascend = 1.0);
 
-/// `on_position(odometry)` is called after every control step (for traces).
+/// `on_position(odometry)` is called after every control step, `on_reading(reading, odometry at
+/// its time)` for every packet heard (for traces).
 ContinuousResult run_continuous(const Objective& objective, const ContinuousOptions& options, robot::Drive& drive,
                                 robot::RssiSource& source, Rng& rng,
-                                const std::function<void(const VecN&)>& on_position = {});
+                                const std::function<void(const VecN&)>& on_position = {},
+                                const std::function<void(const robot::RssiReading&, const VecN&)>& on_reading = {});
 
 }  // namespace rftaxis::seek
