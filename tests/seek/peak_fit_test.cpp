@@ -17,6 +17,8 @@
 //  - A peak outside the search ball, or a valley, gives no fit.
 #include <gtest/gtest.h>
 
+#include "testing_seed.hpp"
+
 #include <Eigen/LU>
 #include <cmath>
 #include <cstdlib>
@@ -31,11 +33,7 @@
 namespace rftaxis::seek {
 namespace {
 
-// RFTAXIS_TEST_SEED overrides a statistical test's seed (to check it on others than its own).
-std::uint64_t testing_seed(std::uint64_t fallback) {
-  const char* env = std::getenv("RFTAXIS_TEST_SEED");
-  return env ? std::strtoull(env, nullptr, 10) : fallback;
-}
+using rftaxis::testing::testing_seed;
 
 constexpr double kCore = 0.5, kExponent = 3.0, kLevel = -40.0;
 const Eigen::Vector2d kNode(0.2, -0.1), kTilt(0.5, -0.4), kOrbit(1.0, -0.9);  // orbit centre: the flat part's edge

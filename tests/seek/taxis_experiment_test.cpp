@@ -3,6 +3,8 @@
 // when the difference exceeds 3 s.e. (one-sided, ~0.1 % false alarm if the rates were equal).
 #include <gtest/gtest.h>
 
+#include "testing_seed.hpp"
+
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -14,11 +16,7 @@
 namespace rftaxis::experiment {
 namespace {
 
-// RFTAXIS_TEST_SEED overrides a statistical test's master seed (to check it on others than its own).
-std::uint64_t testing_seed(std::uint64_t fallback) {
-  const char* env = std::getenv("RFTAXIS_TEST_SEED");
-  return env ? std::strtoull(env, nullptr, 10) : fallback;
-}
+using rftaxis::testing::testing_seed;
 
 Scenario room(const std::vector<Override>& overrides) {
   return load_scenario(std::filesystem::path(RFTAXIS_SOURCE_DIR) / "tests/data/scenarios/multipath_room.yaml",
