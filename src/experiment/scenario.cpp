@@ -246,7 +246,10 @@ void read_taxis(const MapReader& top, Scenario& s) {
           "must be in [0, iterations] (0 = no stopping rule)");
   taxis.stop_drift_ratio = t.number("stop_drift_ratio", taxis.stop_drift_ratio);
   t.check("stop_drift_ratio", taxis.stop_drift_ratio > 0.0 && taxis.stop_drift_ratio < 1.0, "must be in (0, 1)");
-  if (!gradient_sa) note_ignored("stop_window"), note_ignored("stop_drift_ratio");
+  if (!gradient_sa) {
+    note_ignored("stop_window");
+    note_ignored("stop_drift_ratio");
+  }
   if (taxis.algorithm != TaxisSpec::Algorithm::kChemotaxis) note_ignored("chemotaxis");
   {
     const MapReader c = t.map("chemotaxis");

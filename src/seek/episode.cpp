@@ -15,8 +15,8 @@ void EpisodeOptions::validate() const {
   if (packets_per_probe < 1) throw Error("taxis.packets_per_probe: must be >= 1");
   if (!(packet_rate_hz > 0.0)) throw Error("radio.packet_rate_hz: must be > 0");
   if (!(speed_mps > 0.0)) throw Error("robot.speed_mps: must be > 0");
-  if (noise_packets < 2) throw Error("taxis.gains.noise_packets: must be >= 2");
-  if (!(min_noise_sigma_db > 0.0)) throw Error("taxis.gains.min_noise_sigma_db: must be > 0");
+  if (noise_packets < 2) throw Error("EpisodeOptions::noise_packets: must be >= 2");
+  if (!(min_noise_sigma_db > 0.0)) throw Error("EpisodeOptions::min_noise_sigma_db: must be > 0");
   chemotaxis.validate();
 }
 
