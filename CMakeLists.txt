@@ -32,6 +32,7 @@ endif()
 
 # Modules, in dependency order (each links only to those above it).
 add_subdirectory(src/core)
+add_subdirectory(src/world)
 add_subdirectory(src/radio)
 add_subdirectory(src/io)
 add_subdirectory(src/plot)

@@ -1,7 +1,7 @@
 include(GoogleTest)
 find_package(GTest REQUIRED)
 # One subdirectory per module; each declares its tests with rftaxis_test().
-set(RFTAXIS_TEST_MODULES "core;radio;io;plot;robot;optim;seek;experiment;apps" CACHE STRING
+set(RFTAXIS_TEST_MODULES "core;world;radio;io;plot;robot;optim;seek;experiment;apps" CACHE STRING
     "Modules whose tests are built (all by default)")
 foreach(m IN LISTS RFTAXIS_TEST_MODULES)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${m}/CMakeLists.txt)

@@ -1,0 +1,6 @@
+# module world: the floor plan as a robot meets it — what blocks it (walls, map cells, bounds),
+# swept-disc contact, grids and the navigation planner. Depends on core only.
+rftaxis_module(world
+  SOURCES
+    grid.cpp
+  DEPS core)
