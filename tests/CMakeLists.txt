@@ -1,9 +1,12 @@
 include(GoogleTest)
 find_package(GTest REQUIRED)
 # One subdirectory per module; each declares its tests with rftaxis_test().
-set(RFTAXIS_TEST_MODULES "core;world;radio;io;plot;robot;optim;seek;experiment;apps" CACHE STRING
-    "Modules whose tests are built (all by default)")
-foreach(m IN LISTS RFTAXIS_TEST_MODULES)
+set(RFTAXIS_TEST_MODULES "" CACHE STRING "Modules whose tests are built (empty: all)")
+set(_test_modules ${RFTAXIS_TEST_MODULES})
+if(NOT _test_modules)
+  set(_test_modules core world radio io plot robot optim seek experiment apps)
+endif()
+foreach(m IN LISTS _test_modules)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${m}/CMakeLists.txt)
     add_subdirectory(${m})
   endif()

@@ -3,4 +3,5 @@
 rftaxis_module(world
   SOURCES
     grid.cpp
+    floor_plan.cpp
   DEPS core)
