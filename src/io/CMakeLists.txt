@@ -1,5 +1,6 @@
 # module io: captures (pcap/pcapng via libpcap) -> radiotap + 802.11 -> RssiFrame; UDP beacon.
-# Depends on core only. libpcap stays private: no public header includes <pcap.h>.
+# Floor-plan maps (ROS map_server YAML + PGM/PNG) -> world::OccupancyGrid.
+# Depends on core and world. libpcap, libpng and yaml-cpp stay private: no public header includes them.
 rftaxis_module(io
   SOURCES
     mac_address.cpp
@@ -10,5 +11,9 @@ rftaxis_module(io
     rssi_summary.cpp
     rssi_writer.cpp
     beacon.cpp
-  DEPS core
-  PRIVATE_LIBS PkgConfig::PCAP)
+    map_file.cpp
+    map_image.cpp
+    map_pgm.cpp
+    map_png.cpp
+  DEPS core world
+  PRIVATE_LIBS PkgConfig::PCAP PkgConfig::PNG yaml-cpp)
