@@ -3,4 +3,5 @@
 rftaxis_module(world
   SOURCES
     grid.cpp
+    grid_edges.cpp
   DEPS core)

@@ -1,1 +1,2 @@
 # tests of module world
+rftaxis_test(grid_edges_test SOURCES grid_edges_test.cpp LIBS rftaxis::world rftaxis::radio)
