@@ -9,4 +9,6 @@ rftaxis_test(io_test
     oracle_test.cpp
     beacon_test.cpp
     rssi_output_test.cpp
-  LIBS rftaxis::io PkgConfig::PCAP)
+    map_file_test.cpp
+    map_image_test.cpp
+  LIBS rftaxis::io PkgConfig::PCAP PkgConfig::PNG)
