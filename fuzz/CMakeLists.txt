@@ -1,6 +1,6 @@
 # libFuzzer targets (configure with -DRFTAXIS_FUZZ=ON -DCMAKE_CXX_COMPILER=clang++; see
-# scripts/fuzz.sh). The parser sources are compiled into the target itself so that they carry
-# the fuzzer's coverage instrumentation and the sanitizers; they need neither libpcap nor core.
+# scripts/fuzz.sh). The parser sources are compiled into each target itself so that they carry
+# the fuzzer's coverage instrumentation and the sanitizers; they need no libpcap and no module library.
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "RFTAXIS_FUZZ needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++")
 endif()
@@ -13,3 +13,14 @@ target_compile_options(radiotap_fuzz PRIVATE -g -O1 -fno-omit-frame-pointer
   -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined)
 target_link_options(radiotap_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)
 rftaxis_warnings(radiotap_fuzz)
+
+# map_fuzz: map images (PGM, PNG via libpng) through io::parse_map_image. libpng itself is the
+# system's (not instrumented); our decoders, the error type and the grid are compiled in.
+add_executable(map_fuzz map_fuzz.cpp
+  ${_io}/map_image.cpp ${_io}/map_pgm.cpp ${_io}/map_png.cpp ${PROJECT_SOURCE_DIR}/src/core/error.cpp)
+target_include_directories(map_fuzz PRIVATE ${PROJECT_SOURCE_DIR}/include)
+target_link_libraries(map_fuzz PRIVATE Eigen3::Eigen PkgConfig::PNG)
+target_compile_options(map_fuzz PRIVATE -g -O1 -fno-omit-frame-pointer
+  -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined)
+target_link_options(map_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)
+rftaxis_warnings(map_fuzz)

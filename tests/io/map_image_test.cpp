@@ -1,6 +1,11 @@
 // io::parse_map_image: pixels -> cells for PGM and PNG, each mode, thresholds, negate; bad images.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <sstream>
+
 #include "map_test_images.hpp"
 #include "rftaxis/core/error.hpp"
 #include "rftaxis/io/map_file.hpp"
@@ -254,6 +259,34 @@ TEST(MapImage, InvalidOptionsAreRejectedByKey) {
   o = {};
   o.free_thresh = 0.7;
   EXPECT_EQ(parse_error(testing::pgm_p5(1, 1, 255, {0}), o).key(), "free_thresh");
+}
+
+// The fuzz seeds (tests/data/io/maps/corpus, written by its make_corpus.py with an encoder of its
+// own) read as their manifest says.
+TEST(MapImage, SeedCorpusReadsAsItsManifestSays) {
+  const std::filesystem::path dir = std::filesystem::path(RFTAXIS_SOURCE_DIR) / "tests/data/io/maps/corpus";
+  std::ifstream manifest(dir / "MANIFEST.tsv");
+  ASSERT_TRUE(manifest) << dir;
+  int cases = 0;
+  for (std::string line; std::getline(manifest, line);) {
+    if (line.empty() || line[0] == '#') continue;
+    const auto tab = line.find('\t');
+    ASSERT_NE(tab, std::string::npos) << line;
+    const std::string file = line.substr(0, tab), expected = line.substr(tab + 1);
+    std::ifstream in(dir / file, std::ios::binary);
+    ASSERT_TRUE(in) << file;
+    const Bytes bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    if (expected == "error") {
+      EXPECT_THROW(parse(bytes), ConfigError) << file;
+    } else {
+      Rows rows;
+      std::stringstream split(expected);
+      for (std::string r; std::getline(split, r, '|');) rows.push_back(r);
+      EXPECT_EQ(rows_of(parse(bytes)), rows) << file;
+    }
+    ++cases;
+  }
+  EXPECT_GE(cases, 15);
 }
 
 }  // namespace
