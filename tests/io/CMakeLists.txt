@@ -12,3 +12,11 @@ rftaxis_test(io_test
     map_file_test.cpp
     map_image_test.cpp
   LIBS rftaxis::io PkgConfig::PCAP PkgConfig::PNG)
+# The shipped flat map is what scripts/make_flat_map.py makes of the shared layout, byte for byte.
+find_package(Python3 COMPONENTS Interpreter)
+set(_flat_layout ${PROJECT_SOURCE_DIR}/../shared/data/rssi-maps/kolakowski-ble-robot/layout.csv)
+if(Python3_Interpreter_FOUND AND EXISTS ${_flat_layout})
+  add_test(NAME io.flat_map_reproduces COMMAND sh -c "\"$0\" \"$1\" \"$2\" \"$3\" >/dev/null && cmp \"$3/kolakowski_flat.pgm\" \"$4/kolakowski_flat.pgm\" && cmp \"$3/kolakowski_flat.yaml\" \"$4/kolakowski_flat.yaml\""
+           ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/make_flat_map.py ${_flat_layout}
+           ${CMAKE_CURRENT_BINARY_DIR}/flat_map ${PROJECT_SOURCE_DIR}/examples/maps)
+endif()

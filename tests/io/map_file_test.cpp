@@ -4,6 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <deque>
+
 #include "map_test_images.hpp"
 #include "rftaxis/core/error.hpp"
 
@@ -146,6 +149,50 @@ TEST(MapFile, BadImageContentNamesTheImage) {
     EXPECT_EQ(e.key(), "image");
     EXPECT_EQ(std::string(e.what()), image.string() + ": image: truncated: pixel data has 1 of 4 bytes");
   }
+}
+
+// The shipped map (examples/maps, scripts/make_flat_map.py; README.md there).
+TEST(MapFile, ShippedKolakowskiFlatLoads) {
+  using world::Occupancy;
+  const auto grid = read_map_file(std::filesystem::path(RFTAXIS_SOURCE_DIR) / "examples/maps/kolakowski_flat.yaml");
+  const auto& g = grid.geometry;
+  EXPECT_EQ(g.width, 202);
+  EXPECT_EQ(g.height, 162);
+  EXPECT_EQ(g.resolution_m, 0.05);
+  EXPECT_EQ(g.origin_m, Vec2(-0.5, -0.5));
+  const auto count = [&](Occupancy o) { return std::count(grid.cells.begin(), grid.cells.end(), o); };
+  EXPECT_EQ(count(Occupancy::kFree), 20332);  // the generator's own counts
+  EXPECT_EQ(count(Occupancy::kOccupied), 3259);
+  EXPECT_EQ(count(Occupancy::kUnknown), 9133);
+  const auto at = [&](double x, double y) { return grid.at(g.cell_of(Vec2(x, y))); };
+  EXPECT_EQ(at(1.0, 1.0), Occupancy::kFree);        // hall
+  EXPECT_EQ(at(8.0, 6.0), Occupancy::kFree);        // east room
+  EXPECT_EQ(at(6.32, 4.5), Occupancy::kOccupied);   // wall stub x 6.27-6.37, y 4.19-4.82
+  EXPECT_EQ(at(1.98, 0.3), Occupancy::kOccupied);   // wall stub x 1.93-2.04, y 0-0.64
+  EXPECT_EQ(at(1.83, 1.96), Occupancy::kOccupied);  // the wall block's walled-in core
+  EXPECT_EQ(at(-0.1, 3.0), Occupancy::kOccupied);   // outer wall, 0.2 m thick
+  EXPECT_EQ(at(-0.3, 3.0), Occupancy::kUnknown);    // beyond it
+  EXPECT_EQ(at(7.5, 2.0), Occupancy::kUnknown);     // outside the flat, inside its bounding box
+  // Anchors (../shared/data/rssi-maps/kolakowski-ble-robot/anchors.csv, x, y): wall-mounted, yet in free cells.
+  const Vec2 anchors[] = {{5.48, 2.41}, {0.79, 6.75}, {3.03, 0.14}, {3.79, 7.06}, {5.99, 0.43}, {8.66, 6.59}};
+  for (const auto& a : anchors) EXPECT_EQ(at(a.x(), a.y()), Occupancy::kFree) << a.transpose();
+  // The floor is one room-connected piece: every free cell reachable from the hall (doors stayed open).
+  std::vector<char> seen(g.size(), 0);
+  std::deque<world::CellIndex> queue{g.cell_of(Vec2(1.0, 1.0))};
+  seen[g.linear(queue.front())] = 1;
+  long reached = 0;
+  while (!queue.empty()) {
+    const auto c = queue.front();
+    queue.pop_front();
+    ++reached;
+    for (const world::CellIndex n : {world::CellIndex{c.x + 1, c.y}, world::CellIndex{c.x - 1, c.y},
+                                     world::CellIndex{c.x, c.y + 1}, world::CellIndex{c.x, c.y - 1}}) {
+      if (grid.blocks(n) || seen[g.linear(n)]) continue;
+      seen[g.linear(n)] = 1;
+      queue.push_back(n);
+    }
+  }
+  EXPECT_EQ(reached, count(Occupancy::kFree));
 }
 
 }  // namespace
