@@ -19,7 +19,7 @@ constexpr const char* kKeys[] = {"image", "resolution", "origin", "negate", "occ
 
 class YamlFields {
  public:
-  YamlFields(YAML::Node root, std::string file) : root_(std::move(root)), file_(std::move(file)) {}
+  YamlFields(const YAML::Node& root, std::string file) : root_(root), file_(std::move(file)) {}
 
   [[noreturn]] void fail(const YAML::Node& node, const std::string& key, const std::string& reason) const {
     const int line = node && node.Mark().line >= 0 ? node.Mark().line + 1 : 0;

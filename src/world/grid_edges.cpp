@@ -20,7 +20,7 @@ std::vector<GridEdge> boundary_edges(const OccupancyGrid& grid, const std::funct
   std::vector<GridEdge> edges;
   // side: 0 = no edge; +1 = the region lies on the left of the run walked along +x (horizontal line:
   // the region is above) or +y (vertical line: the region is at smaller x); -1 = on the right.
-  const auto emit = [&](int side, Vec2 start, Vec2 end) {
+  const auto emit = [&](int side, const Vec2& start, const Vec2& end) {
     if (side > 0) edges.push_back({start, end});
     if (side < 0) edges.push_back({end, start});
   };
