@@ -4,4 +4,5 @@ rftaxis_module(world
   SOURCES
     grid.cpp
     floor_plan.cpp
+    grid_edges.cpp
   DEPS core)
