@@ -22,3 +22,8 @@ else()
   message(STATUS "ns-3 (libns3-dev) not found: rftaxis_bench_ns3 is not built")
 endif()
 include(${CMAKE_CURRENT_SOURCE_DIR}/episode.cmake)
+
+# Navigation planner (module world): plan / geodesic / projection / wavefront on a 600 x 400 grid.
+add_executable(rftaxis_bench_planner world_planner_bench.cpp)
+target_link_libraries(rftaxis_bench_planner PRIVATE rftaxis::world benchmark::benchmark benchmark::benchmark_main)
+rftaxis_warnings(rftaxis_bench_planner)

@@ -3,4 +3,5 @@
 rftaxis_module(world
   SOURCES
     grid.cpp
+    grid_planner.cpp
   DEPS core)
