@@ -5,4 +5,5 @@ rftaxis_module(world
     grid.cpp
     floor_plan.cpp
     grid_edges.cpp
+    grid_planner.cpp
   DEPS core)
