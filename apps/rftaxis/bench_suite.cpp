@@ -71,6 +71,10 @@ std::vector<QualityRow> run_quality_suite(const std::vector<std::filesystem::pat
         row.ascent_reach_ratio_median = m.ascent_reach_ratio.median();
         row.noticed_reach_ratio_median = m.noticed_reach_ratio.median();
         row.arrival_rate = m.fraction(m.arrivals);
+        row.geodesic_median_m = m.geodesic_m.median();
+        row.contacts_median = m.contacts.median();
+        row.contacts_p90 = m.contacts.quantile(0.9);
+        row.wall_crossings = m.wall_crossings;
       } catch (const ConfigError& e) {
         if (!variant.may_be_missing) throw;
         row.available = false;
@@ -85,9 +89,9 @@ std::vector<QualityRow> run_quality_suite(const std::vector<std::filesystem::pat
 
 void print_quality_table(std::ostream& out, const std::vector<QualityRow>& rows) {
   out << "| scenario | algorithm | runs | success | est. within r/2 | final err. median [m] | final err. p90 [m] | "
-         "estimate err. median [m] | path ratio | reach ratio | noticed reach ratio | declared | packets | time [s] | "
-         "ascent ceiling | ascent reach ratio |\n"
-         "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+         "estimate err. median [m] | geodesic [m] | path ratio | reach ratio | noticed reach ratio | declared | "
+         "contacts median / p90 | wall crossings | packets | time [s] | ascent ceiling | ascent reach ratio |\n"
+         "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
   char line[512];
   auto num = [](double v, const char* fmt) {
     if (std::isinf(v)) return std::string("inf");
@@ -98,19 +102,21 @@ void print_quality_table(std::ostream& out, const std::vector<QualityRow>& rows)
   std::vector<std::string> notes;
   for (const auto& r : rows) {
     if (!r.available) {
-      std::snprintf(line, sizeof line, "| %s | %s | - | n/a | | | | | | | | | | | | |\n", r.scenario.c_str(), r.algorithm.c_str());
+      std::snprintf(line, sizeof line, "| %s | %s | - | n/a | | | | | | | | | | | | | | | |\n", r.scenario.c_str(), r.algorithm.c_str());
       out << line;
       if (std::find(notes.begin(), notes.end(), r.algorithm + ": " + r.note) == notes.end())
         notes.push_back(r.algorithm + ": " + r.note);
       continue;
     }
-    std::snprintf(line, sizeof line, "| %s | %s | %llu | %.2f | %.2f | %s | %s | %s | %s | %s | %s | %.2f | %.0f | %.0f | %.2f | %s |\n",
+    std::snprintf(line, sizeof line, "| %s | %s | %llu | %.2f | %.2f | %s | %s | %s | %s | %s | %s | %s | %.2f | %.0f / %.0f | %llu | %.0f | %.0f | %.2f | %s |\n",
                   r.scenario.c_str(), r.algorithm.c_str(), static_cast<unsigned long long>(r.runs), r.success_rate,
                   r.half_radius_rate,
                   num(r.final_error_median_m, "%.2f").c_str(), num(r.final_error_p90_m, "%.2f").c_str(),
-                  num(r.estimate_error_median_m, "%.2f").c_str(), num(r.path_ratio_median, "%.2f").c_str(),
+                  num(r.estimate_error_median_m, "%.2f").c_str(), num(r.geodesic_median_m, "%.1f").c_str(),
+                  num(r.path_ratio_median, "%.2f").c_str(),
                   num(r.reach_ratio_median, "%.2f").c_str(), num(r.noticed_reach_ratio_median, "%.2f").c_str(),
-                  r.arrival_rate, r.packets_median, r.time_median_s,
+                  r.arrival_rate, r.contacts_median, r.contacts_p90, static_cast<unsigned long long>(r.wall_crossings),
+                  r.packets_median, r.time_median_s,
                   r.local_ascent_ceiling, num(r.ascent_reach_ratio_median, "%.2f").c_str());
     out << line;
   }
@@ -133,6 +139,9 @@ nlohmann::json quality_json(const std::vector<QualityRow>& rows) {
       j["reach_ratio"] = {{"median", finite_or_null(r.reach_ratio_median)}};
       j["noticed_reach_ratio"] = {{"median", finite_or_null(r.noticed_reach_ratio_median)}};
       j["arrival_rate"] = r.arrival_rate;
+      j["geodesic_m"] = {{"median", finite_or_null(r.geodesic_median_m)}};
+      j["contacts"] = {{"median", r.contacts_median}, {"p90", r.contacts_p90}};
+      j["wall_crossings"] = r.wall_crossings;
       j["packets"] = {{"median", r.packets_median}};
       j["time_s"] = {{"median", r.time_median_s}};
       j["estimate_within_half_radius"] = r.half_radius_rate;

@@ -40,6 +40,9 @@ struct QualityRow {
   double ascent_reach_ratio_median = 0;  ///< that ascent's reach ratio (inf where trapped)
   double noticed_reach_ratio_median = 0;  ///< reach ratio of passes the robot noticed (inf: most not)
   double arrival_rate = 0;                ///< episodes where the robot declared it was there
+  double geodesic_median_m = 0;           ///< what the path and reach ratios are against
+  double contacts_median = 0, contacts_p90 = 0;
+  std::uint64_t wall_crossings = 0;       ///< summed (must be 0)
   double wall_s = 0;  ///< how long the row took to compute
 };
 

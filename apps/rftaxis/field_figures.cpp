@@ -42,7 +42,16 @@ void render_line_profile(const radio::Channel& channel, const std::vector<experi
 }
 
 void add_world_overlays(const experiment::Scenario& s, plot::Heatmap& map) {
-  for (const auto& w : s.channel.walls) map.walls.push_back({w.from, w.to});
+  // The map's outline first: a radio wall drawn over it stays visible.
+  for (const auto& b : s.world.map_outline) map.obstacles.push_back({b.from, b.to});
+  for (std::size_t i = 0; i < s.channel.walls.size(); ++i) {
+    const auto& w = s.channel.walls[i];
+    if (i < s.world.wall_blocks.size() && !s.world.wall_blocks[i]) {
+      map.partitions.push_back({w.from, w.to});
+    } else if (i < s.world.wall_blocks.size()) {
+      map.walls.push_back({w.from, w.to});
+    }
+  }
   for (const auto& n : s.channel.nodes)
     map.markers.push_back({n.position.head<2>(), "node " + n.name, "pt 2 ps 3 lw 3 lc rgb 'red'"});
 }

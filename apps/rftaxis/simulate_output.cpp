@@ -33,6 +33,9 @@ nlohmann::json summary_json(const experiment::Scenario& s, std::uint64_t seed, c
               {"final_error_m", mp(m.final_error_m)},
               {"estimate_error_m", mp(m.estimate_error_m)},
               {"path_length_m", med(m.path_length_m)},
+              {"geodesic_m", mp(m.geodesic_m)},
+              {"contacts", mp(m.contacts)},
+              {"wall_crossings", m.wall_crossings},
               {"path_ratio", med(m.path_ratio)},
               {"reach_ratio", mp(m.reach_ratio)},
               {"noticed_reach_ratio", mp(m.noticed_reach_ratio)},
@@ -66,10 +69,15 @@ void print_summary_table(std::ostream& out, const experiment::Scenario& s, std::
                 "local-ascent ceiling", m.fraction(m.ascent_reaches));
   out << line;
   row("path length", m.path_length_m.median(), m.path_length_m.quantile(0.9), "m");
-  row("path ratio", m.path_ratio.median(), m.path_ratio.quantile(0.9), "(path / straight line)");
-  row("reach ratio", m.reach_ratio.median(), m.reach_ratio.quantile(0.9), "(path to first arrival / straight; inf = never)");
+  row("geodesic", m.geodesic_m.median(), m.geodesic_m.quantile(0.9), "m (shortest obstacle-free path to within the radius)");
+  row("path ratio", m.path_ratio.median(), m.path_ratio.quantile(0.9), "(path / geodesic)");
+  row("reach ratio", m.reach_ratio.median(), m.reach_ratio.quantile(0.9), "(path to first arrival / geodesic; inf = never)");
+  row("contacts", m.contacts.median(), m.contacts.quantile(0.9), "(moves stopped by an obstacle)");
+  std::snprintf(line, sizeof line, "  %-22s %llu  (true path segments crossing a blocking wall: must be 0)\n", "wall crossings",
+                static_cast<unsigned long long>(m.wall_crossings));
+  out << line;
   row("noticed reach ratio", m.noticed_reach_ratio.median(), m.noticed_reach_ratio.quantile(0.9),
-      "(whole path / straight when the robot declared it was there and was right; inf = otherwise)");
+      "(whole path / geodesic when the robot declared it was there and was right; inf = otherwise)");
   row("ascent reach ratio", m.ascent_reach_ratio.median(), m.ascent_reach_ratio.quantile(0.9),
       "(the same for noise-free steepest ascent; inf = trapped)");
   row("packets", m.packets.median(), m.packets.quantile(0.9), "");
@@ -84,16 +92,18 @@ void print_summary_table(std::ostream& out, const experiment::Scenario& s, std::
 
 void write_episode_header(std::ostream& out) {
   out << "episode,seed,success,final_error_m,estimate_error_m,path_length_m,path_ratio,reach_ratio,packets,time_s,"
-         "iterations,holds,arrived,uncertainty_m,rejected_peaks,ascent_reaches,ascent_reach_ratio,noticed_reach_ratio,noise_sigma_db,sweep_noise_sigma_db,termination\n";
+         "iterations,holds,arrived,uncertainty_m,rejected_peaks,ascent_reaches,ascent_reach_ratio,noticed_reach_ratio,noise_sigma_db,sweep_noise_sigma_db,"
+         "geodesic_m,contacts,wall_crossings,termination\n";
 }
 
 void write_episode_row(std::ostream& out, const experiment::EpisodeResult& r) {
   char line[512];
-  std::snprintf(line, sizeof line, "%llu,%llu,%d,%.6f,%.6f,%.6f,%.6f,%.6f,%ld,%.3f,%d,%d,%d,%.3f,%d,%d,%.6f,%.6f,%.4f,%.4f,%s\n",
+  std::snprintf(line, sizeof line, "%llu,%llu,%d,%.6f,%.6f,%.6f,%.6f,%.6f,%ld,%.3f,%d,%d,%d,%.3f,%d,%d,%.6f,%.6f,%.4f,%.4f,%.6f,%ld,%ld,%s\n",
                 static_cast<unsigned long long>(r.index), static_cast<unsigned long long>(r.seed), r.success ? 1 : 0,
                 r.final_error_m, r.estimate_error_m, r.path_length_m, r.path_ratio(), r.reach_ratio(), r.packets,
                 r.time_s, r.iterations, r.holds, r.arrived ? 1 : 0, r.uncertainty_m, r.rejected_peaks, r.ascent_reaches ? 1 : 0,
-                r.ascent_reach_ratio(), r.noticed_reach_ratio(), r.noise_sigma_db, r.sweep_noise_sigma_db, r.termination.c_str());
+                r.ascent_reach_ratio(), r.noticed_reach_ratio(), r.noise_sigma_db, r.sweep_noise_sigma_db, r.geodesic_m,
+                r.contacts, r.wall_crossings, r.termination.c_str());
   out << line << std::flush;  // results are written as they go
 }
 

@@ -52,6 +52,14 @@ void add_trace(plot::Heatmap& map, const experiment::Trace& trace, const std::st
     }
     map.paths.push_back(odo);
   }
+  if (!trace.contacts.empty()) {
+    plot::Series bumps{label + " contacts", {}, {}, "points", "pt 1 ps 1.2 lw 2 lc rgb '#ff7f00'"};
+    for (const auto& c : trace.contacts) {
+      bumps.x.push_back(c.x());
+      bumps.y.push_back(c.y());
+    }
+    map.paths.push_back(bumps);
+  }
   // The estimate in black: visible on the map and in the legend whatever the path colour.
   map.markers.push_back({trace.estimate_true.head<2>(), label + " estimate", "pt 6 ps 2.5 lw 3 lc rgb '#000000'"});
 }

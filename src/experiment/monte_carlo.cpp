@@ -9,7 +9,10 @@
 #include <variant>
 
 #include "rftaxis/core/error.hpp"
+#include "rftaxis/experiment/field_survey.hpp"
+#include "rftaxis/robot/navigating_drive.hpp"
 #include "rftaxis/robot/simulated_robot.hpp"
+#include "rftaxis/world/costmap.hpp"
 #include "rftaxis/seek/episode.hpp"
 
 namespace rftaxis::experiment {
@@ -22,6 +25,28 @@ std::uint64_t episode_stream_seed(std::uint64_t master_seed, std::uint64_t index
 
 radio::Channel episode_channel(const Scenario& s, std::uint64_t master_seed, std::uint64_t index) {
   return radio::Channel::realize(s.channel, episode_stream_seed(master_seed, index, Stream::kChannel));
+}
+
+std::shared_ptr<const Floor> make_floor(const Scenario& s) {
+  world::FloorPlan plan = make_floor_plan(s);
+  const double resolution = s.world.map_resolution_m > 0 ? s.world.map_resolution_m : 0.1;
+  world::GridPlanner planner(world::make_costmap(plan, resolution, s.robot.radius_m + kNavigationMargin_m));
+  auto floor = std::make_shared<const Floor>(Floor{std::move(plan), std::move(planner)});
+  // Every seek node must be reachable: a path from the start to within the success radius.
+  const Vec2 start = s.robot.start.head<2>();
+  for (std::size_t i = 0; i < s.channel.nodes.size(); ++i) {
+    const auto& node = s.channel.nodes[i];
+    const bool sought = std::find(s.objective.nodes.begin(), s.objective.nodes.end(), node.name) !=
+                        s.objective.nodes.end();
+    if (!sought) continue;
+    if (!floor->planner.geodesic_to_disc_m(start, node.position.head<2>(), s.success_radius_m))
+      throw ConfigError(s.source, 0, "nodes[" + std::to_string(i) + "].position",
+                        "no free path for the robot (radius_m " + round_trip(s.robot.radius_m) + ") from robot.start (" +
+                            round_trip(start.x()) + ", " + round_trip(start.y()) + ") to within success_radius_m of node '" +
+                            node.name + "' at (" + round_trip(node.position.x()) + ", " +
+                            round_trip(node.position.y()) + ")");
+  }
+  return floor;
 }
 
 seek::Objective make_objective(const Scenario& s, const radio::Channel& channel) {
@@ -91,7 +116,16 @@ double segment_distance(const Vec3& a, const Vec3& b, const Vec3& p, double* t) 
 
 }  // namespace
 
-EpisodeResult run_scenario_episode(const Scenario& s, std::uint64_t master_seed, std::uint64_t index, Trace* trace) {
+bool navigates(const Scenario& s) {
+  const auto a = s.taxis.algorithm;
+  return a == TaxisSpec::Algorithm::kFdsa || a == TaxisSpec::Algorithm::kSpsa || a == TaxisSpec::Algorithm::kRdsa;
+}
+
+EpisodeResult run_scenario_episode(const Scenario& s, std::uint64_t master_seed, std::uint64_t index, Trace* trace,
+                                   const Floor* shared_floor) {
+  std::shared_ptr<const Floor> own;
+  if (shared_floor == nullptr) own = make_floor(s), shared_floor = own.get();
+  const Floor& floor = *shared_floor;
   const std::uint64_t seed = episode_seed(master_seed, index);
   const auto channel = episode_channel(s, master_seed, index);
   const seek::Objective objective = make_objective(s, channel);
@@ -101,11 +135,9 @@ EpisodeResult run_scenario_episode(const Scenario& s, std::uint64_t master_seed,
   platform.speed_mps = s.robot.speed_mps;
   platform.motor_noise = s.robot.motor_noise;
   platform.hover_jitter_m = s.robot.hover_jitter_m;
-  platform.bounds_min = s.world.bounds_min;
-  platform.bounds_max = s.world.bounds_max;
   platform.dimensions = s.world.dimensions;
-  robot::SimulatedRobot robot(channel, s.measurement, platform, s.robot.start, derive_seed(seed, Stream::kMotor),
-                              derive_seed(seed, Stream::kSensor));
+  robot::SimulatedRobot robot(channel, s.measurement, platform, floor.plan, s.robot.start,
+                              derive_seed(seed, Stream::kMotor), derive_seed(seed, Stream::kSensor));
   const Vec3 optimum = seek::large_scale_optimum(objective, channel, s.world.bounds_min, s.world.bounds_max,
                                                  s.world.dimensions);
   EpisodeResult r;
@@ -113,6 +145,13 @@ EpisodeResult run_scenario_episode(const Scenario& s, std::uint64_t master_seed,
   r.seed = seed;
   r.success_radius_m = s.success_radius_m;
   r.straight_m = (to_vec3(from_vec3(s.robot.start, s.world.dimensions)) - optimum).norm();
+  r.geodesic_m = floor.planner.geodesic_to_disc_m(s.robot.start.head<2>(), optimum.head<2>(), s.success_radius_m)
+                     .value_or(std::numeric_limits<double>::infinity());
+  if (s.world.dimensions == 3) {
+    // The planner works in x-y; the height to climb or descend adds in quadrature (a lower bound).
+    const double dz = std::max(0.0, std::abs(optimum.z() - s.robot.start.z()) - s.success_radius_m);
+    r.geodesic_m = std::hypot(r.geodesic_m, dz);
+  }
   Vec3 previous = robot.truth().position;
   double path_before = 0.0;
   if ((previous - optimum).norm() <= s.success_radius_m) r.reach_path_m = 0.0;
@@ -130,6 +169,7 @@ EpisodeResult run_scenario_episode(const Scenario& s, std::uint64_t master_seed,
       }
     }
     path_before = robot.truth().path_length_m;
+    r.wall_crossings += floor.plan.crossings(previous, true_position);
     previous = true_position;
     if (trace) trace->moves.push_back({time_s, true_position, odometry});
   });
@@ -141,6 +181,7 @@ EpisodeResult run_scenario_episode(const Scenario& s, std::uint64_t master_seed,
     observer.on_iterate = [&](int k, const VecN& odometry) {
       trace->iterates.push_back({k, to_vec3(odometry), robot.truth().position});
     };
+    robot.set_contact_observer([&](double, const Vec3& where) { trace->contacts.push_back(where); });
     robot.set_packet_observer([&](const robot::RssiReading& reading, const Vec3& antenna) {
       antennas[{reading.time_s, reading.node}] = antenna;
     });
@@ -152,7 +193,11 @@ EpisodeResult run_scenario_episode(const Scenario& s, std::uint64_t master_seed,
     };
   }
   Rng perturbation(derive_seed(seed, Stream::kPerturbation));
-  const seek::EpisodeSummary summary = seek::run_episode(objective, options, robot, robot, perturbation, observer);
+  // Goto-style algorithms navigate on the floor plan (a base with move_base); the others drive
+  // with what the base senses itself.
+  robot::NavigatingDrive navigation(robot, floor.planner, {to_vec3(from_vec3(s.robot.start, s.world.dimensions))});
+  robot::Drive& drive = navigates(s) ? static_cast<robot::Drive&>(navigation) : robot;
+  const seek::EpisodeSummary summary = seek::run_episode(objective, options, drive, robot, perturbation, observer);
   const Vec3 final_position = robot.truth().position;
   // The reported estimate, reached from where the robot stands by its local odometry.
   const Vec3 estimate = s.world.clamp(final_position + to_vec3(summary.estimate - robot.odometry()));
@@ -171,9 +216,9 @@ EpisodeResult run_scenario_episode(const Scenario& s, std::uint64_t master_seed,
   r.rejected_peaks = summary.rejected_peaks;
   r.noise_sigma_db = summary.noise_sigma_db;
   r.sweep_noise_sigma_db = summary.sweep_noise_sigma_db;
+  r.contacts = robot.truth().contacts;
   const Vec3 start = to_vec3(from_vec3(s.robot.start, s.world.dimensions));
-  const auto ascent = seek::large_scale_ascent(objective, channel, start, s.world.bounds_min, s.world.bounds_max,
-                                               s.world.dimensions, optimum, s.success_radius_m);
+  const auto ascent = seek::large_scale_ascent(objective, channel, start, floor.plan, optimum, s.success_radius_m);
   r.ascent_reaches = ascent.reached;
   r.ascent_reach_path_m = ascent.reached ? ascent.path_m : std::numeric_limits<double>::infinity();
   return r;
@@ -192,6 +237,9 @@ void MonteCarloSummary::add(const EpisodeResult& r) {
   path_ratio.add(r.path_ratio());
   reach_ratio.add(r.reach_ratio());
   noticed_reach_ratio.add(r.noticed_reach_ratio());
+  geodesic_m.add(r.geodesic_m);
+  contacts.add(static_cast<double>(r.contacts));
+  wall_crossings += static_cast<std::uint64_t>(r.wall_crossings);
   ascent_reach_ratio.add(r.ascent_reach_ratio());
   packets.add(static_cast<double>(r.packets));
   time_s.add(r.time_s);
@@ -203,6 +251,7 @@ MonteCarloSummary run_monte_carlo(const Scenario& scenario, const MonteCarloOpti
   const std::uint64_t n = o.runs;
   const auto threads = static_cast<std::uint64_t>(o.threads);
   const std::uint64_t window = 8 * threads;  // bounded reorder buffer
+  const std::shared_ptr<const Floor> floor = make_floor(scenario);
   std::mutex mutex;
   std::condition_variable ready, space;
   std::map<std::uint64_t, EpisodeResult> done;
@@ -219,7 +268,7 @@ MonteCarloSummary run_monte_carlo(const Scenario& scenario, const MonteCarloOpti
         i = next++;
       }
       try {
-        EpisodeResult r = run_scenario_episode(scenario, o.seed, i);
+        EpisodeResult r = run_scenario_episode(scenario, o.seed, i, nullptr, floor.get());
         std::lock_guard lock(mutex);
         done.emplace(i, std::move(r));
       } catch (...) {

@@ -1,10 +1,14 @@
 #include "rftaxis/experiment/scenario.hpp"
 
+#include "rftaxis/experiment/field_survey.hpp"
+
 #include <fstream>
 #include <iostream>
 #include <set>
 #include <sstream>
 
+#include "rftaxis/io/map_file.hpp"
+#include "rftaxis/world/grid_edges.hpp"
 #include "yaml_reader.hpp"
 
 namespace rftaxis::experiment {
@@ -39,6 +43,13 @@ std::string to_string(TaxisSpec::Estimator e) {
   return e == TaxisSpec::Estimator::kLinearFit ? "linear_fit" : "central_difference";
 }
 
+world::FloorPlan make_floor_plan(const Scenario& s) {
+  std::vector<world::Barrier> all = s.world.barriers;
+  all.insert(all.end(), s.world.map_outline.begin(), s.world.map_outline.end());
+  return world::FloorPlan(std::move(all), s.world.bounds_min, s.world.bounds_max, s.world.dimensions,
+                          s.robot.radius_m);
+}
+
 Override parse_override(const std::string& text) {
   const auto eq = text.find('=');
   if (eq == std::string::npos || eq == 0)
@@ -47,6 +58,37 @@ Override parse_override(const std::string& text) {
 }
 
 namespace {
+
+// world.map: a ROS map_server map (io::read_map_file). Its blocked cells' outline blocks the robot;
+// its occupied cells' outline becomes radio walls of half world.map_loss_db each, so a ray through
+// a run of occupied cells loses map_loss_db once (world/grid_edges.hpp). The file is found relative
+// to the scenario's folder.
+void read_map(const MapReader& w, Scenario& s) {
+  const std::string name = w.text("map");
+  std::filesystem::path file(name);
+  if (file.is_relative() && s.source.front() != '<') file = std::filesystem::path(s.source).parent_path() / file;
+  world::OccupancyGrid grid;
+  try {
+    grid = io::read_map_file(file);
+  } catch (const ConfigError& e) {
+    // The map's own file and key, and which scenario key named it.
+    throw ConfigError(e.file(), e.line(), e.key(), e.reason() + " (the map of " + w.key_path("map") + " in " + s.source + ")");
+  }
+  s.world.map_file = name;
+  s.world.map_resolution_m = grid.geometry.resolution_m;
+  s.world.map_loss_db = w.number("map_loss_db", 6.0);
+  w.check("map_loss_db", s.world.map_loss_db >= 0.0 && s.world.map_loss_db <= 100.0, "must be in [0, 100] dB");
+  const double z_min = s.world.dimensions == 3 ? s.world.bounds_min.z() : -std::numeric_limits<double>::infinity();
+  const double z_max = s.world.dimensions == 3 ? s.world.bounds_max.z() : std::numeric_limits<double>::infinity();
+  for (const auto& e : world::obstacle_edges(grid)) s.world.map_outline.push_back({e.from, e.to, z_min, z_max});
+  for (const auto& e : world::wall_edges(grid)) {
+    radio::Wall wall;
+    wall.from = e.from, wall.to = e.to, wall.loss_db = 0.5 * s.world.map_loss_db;
+    wall.z_min_m = z_min, wall.z_max_m = z_max;
+    s.channel.walls.push_back(wall);
+  }
+  s.world.map_grid = std::make_shared<const world::OccupancyGrid>(std::move(grid));
+}
 
 void read_world(const MapReader& top, Scenario& s) {
   const MapReader w = top.map("world");
@@ -73,9 +115,15 @@ void read_world(const MapReader& top, Scenario& s) {
       wall.z_max_m = wr.number("z_max_m", s.world.bounds_max.z());
       wr.check("z_max_m", wall.z_max_m > wall.z_min_m, "must exceed z_min_m");
     }
+    // A wall blocks the robot unless it is a radio-only partition (a glass pane the robot may
+    // not cross is still a wall; a notional one for the radio is not).
+    const bool blocks = wr.boolean("blocks_robot", true);
+    if (blocks) s.world.barriers.push_back({wall.from, wall.to, wall.z_min_m, wall.z_max_m});
+    s.world.wall_blocks.push_back(blocks);
     wr.finish();
     s.channel.walls.push_back(wall);
   }
+  if (w.has("map")) read_map(w, s);
   w.finish();
 }
 
@@ -188,6 +236,15 @@ void read_robot(const MapReader& top, Scenario& s) {
   r.check("hover_jitter_m", robot.hover_jitter_m >= 0.0 && robot.hover_jitter_m < 10.0, "must be in [0, 10) m");
   if (robot.platform == RobotSpec::Platform::kGround && robot.hover_jitter_m > 0.0)
     r.fail("hover_jitter_m", "only a flying robot hovers (platform: flying)");
+  robot.radius_m = r.number("radius_m", robot.radius_m);
+  r.check("radius_m", robot.radius_m >= 0.0 && robot.radius_m <= 5.0, "must be in [0, 5] m");
+  for (int i = 0; i < s.world.dimensions; ++i)
+    r.check("radius_m", s.world.bounds_max[i] - s.world.bounds_min[i] > 2.0 * robot.radius_m,
+            "the robot does not fit between world.bounds");
+  const world::FloorPlan floor = make_floor_plan(s);
+  if (!floor.free(robot.start))
+    r.fail("start", "the robot (radius_m " + round_trip(robot.radius_m) +
+                        ") at its start overlaps an obstacle (a blocking wall, a blocked map cell or the bounds)");
   r.finish();
 }
 

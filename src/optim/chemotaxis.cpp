@@ -43,4 +43,11 @@ Eigen::VectorXd Chemotaxis::next_move(double value, Rng& rng) {
   return options_.run_length * heading_;
 }
 
+void Chemotaxis::bump(const Eigen::VectorXd& normal, Rng& rng) {
+  if (normal.size() != options_.dimension || !(normal.norm() > 0.0)) return;
+  heading_ = unit_sphere_vector(options_.dimension, rng);
+  if (heading_.dot(normal) < 0.0) heading_ -= 2.0 * heading_.dot(normal) / normal.squaredNorm() * normal;  // mirror
+  ++tumbles_;
+}
+
 }  // namespace rftaxis::optim

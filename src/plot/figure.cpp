@@ -117,9 +117,14 @@ void render(const Heatmap& map, const std::filesystem::path& image) {
     << "set xrange [" << xmin << ":" << xmax << "]\nset yrange [" << ymin << ":" << ymax << "]\n"
     << "set size ratio -1\nset palette rgbformulae 33,13,10\nset key outside bottom center horizontal box opaque\n";
   int object = 1;
-  for (const Segment& w : map.walls)
-    g << "set arrow " << object++ << " from " << w.from.x() << "," << w.from.y() << " to " << w.to.x() << ","
-      << w.to.y() << " nohead lw 4 lc rgb 'black' front\n";
+  auto draw = [&](const std::vector<Segment>& segments, const char* style) {
+    for (const Segment& w : segments)
+      g << "set arrow " << object++ << " from " << w.from.x() << "," << w.from.y() << " to " << w.to.x() << ","
+        << w.to.y() << " nohead " << style << " front\n";
+  };
+  draw(map.obstacles, "lw 1.5 lc rgb '#333333'");
+  draw(map.partitions, "lw 2 dt 2 lc rgb '#777777'");
+  draw(map.walls, "lw 4 lc rgb 'black'");
   g << "plot " << quoted(dat.string()) << " index 0 using 1:2:3 with image notitle";
   for (std::size_t i = 0; i < map.paths.size(); ++i) {
     const Series& s = map.paths[i];
@@ -130,6 +135,8 @@ void render(const Heatmap& map, const std::filesystem::path& image) {
     g << ", \\\n     '+' using (" << m.position.x() << "):(" << m.position.y() << ") every ::0::0 with points "
       << m.spec << ' ' << (m.label.empty() ? "notitle" : "title " + quoted(m.label) + " noenhanced");
   if (!map.walls.empty()) g << ", \\\n     NaN with lines lw 4 lc rgb 'black' title 'walls'";
+  if (!map.partitions.empty()) g << ", \\\n     NaN with lines lw 2 dt 2 lc rgb '#777777' title 'radio-only walls'";
+  if (!map.obstacles.empty()) g << ", \\\n     NaN with lines lw 1.5 lc rgb '#333333' title 'obstacles (map)'";
   g << "\n";
   g.close();
   run_gnuplot(gp);

@@ -4,5 +4,6 @@ rftaxis_module(robot
   SOURCES
     simulated_robot.cpp
     scripted_drive.cpp
+    navigating_drive.cpp
     capture_source.cpp
-  DEPS core radio io)
+  DEPS core world radio io)

@@ -33,16 +33,18 @@ ScriptedDrive::ScriptedDrive(ScriptedDriveOptions options, const VecN& start) : 
 
 double ScriptedDrive::now_s() const { return options_.clock != nullptr ? options_.clock->now_s() : clock_s_; }
 
-void ScriptedDrive::move_by(const VecN& displacement_m) {
+MoveResult ScriptedDrive::move_by(const VecN& displacement_m) {
   if (displacement_m.size() != options_.dimensions)
     throw Error("ScriptedDrive::move_by: displacement has dimension " + std::to_string(displacement_m.size()) +
                 ", the drive " + std::to_string(options_.dimensions));
   if (!displacement_m.allFinite()) throw Error("ScriptedDrive::move_by: displacement is not finite");
   const double length = displacement_m.norm();
-  if (length == 0.0) return;  // as the simulator: nothing to do, no time passes
+  const MoveResult done{displacement_m, false, VecN::Zero(options_.dimensions)};
+  if (length == 0.0) return done;  // as the simulator: nothing to do, no time passes
   ++moves_;
   distance_m_ += length;
   execute(DriveCommand::Kind::kMove, displacement_m, length / options_.speed_mps);
+  return done;
 }
 
 void ScriptedDrive::hold(double duration_s) {

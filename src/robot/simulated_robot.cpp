@@ -15,9 +15,10 @@ void PlatformSpec::validate() const {
 }
 
 SimulatedRobot::SimulatedRobot(const radio::Channel& channel, const radio::MeasurementSpec& measurement,
-                               PlatformSpec platform, const Vec3& start, std::uint64_t motor_seed,
-                               std::uint64_t sensor_seed)
+                               PlatformSpec platform, const world::FloorPlan& floor, const Vec3& start,
+                               std::uint64_t motor_seed, std::uint64_t sensor_seed)
     : channel_(&channel),
+      floor_(&floor),
       receiver_(measurement),
       platform_(platform),
       motor_rng_(motor_seed),
@@ -25,6 +26,8 @@ SimulatedRobot::SimulatedRobot(const radio::Channel& channel, const radio::Measu
   platform_.validate();
   truth_.position = start;
   if (platform_.dimensions == 2) truth_.position.z() = 0.0;
+  if (floor.dimensions() != platform_.dimensions) throw Error("SimulatedRobot: the floor plan's dimension is not the robot's");
+  if (!floor.free(truth_.position)) throw Error("SimulatedRobot: the start is inside an obstacle (or within the robot's radius of one)");
   // Each node starts transmitting at a random phase of its packet period.
   const double period = receiver_.packet_interval_s();
   for (std::size_t i = 0; i < channel.node_count(); ++i) next_packet_s_.push_back(sensor_rng_.uniform() * period);
@@ -33,25 +36,38 @@ SimulatedRobot::SimulatedRobot(const radio::Channel& channel, const radio::Measu
 
 void SimulatedRobot::append_knot() { path_.push_back({clock_s_, truth_.position, odometry_}); }
 
-void SimulatedRobot::move_by(const VecN& displacement_m) {
+MoveResult SimulatedRobot::move_by(const VecN& displacement_m) {
   const Vec3 d = to_vec3(displacement_m);
   const double length = d.norm();
   if (!std::isfinite(length)) throw Error("SimulatedRobot::move_by: displacement is not finite");
-  if (length == 0.0) return;
+  MoveResult result{displacement_m, false, VecN::Zero(platform_.dimensions)};
+  if (length == 0.0) return result;
   Vec3 error = Vec3::Zero();
   const double sd = platform_.motor_noise * std::sqrt(length);
   for (int i = 0; i < platform_.dimensions; ++i) error[i] = sd * motor_rng_.normal();
-  Vec3 end = truth_.position + d + error;
-  for (int i = 0; i < platform_.dimensions; ++i)
-    end[i] = std::clamp(end[i], platform_.bounds_min[i], platform_.bounds_max[i]);
-  const Vec3 true_step = end - truth_.position;
-  // The robot believes it moved as commanded, less what the bounds stopped (it felt that).
-  odometry_ += true_step - error;
+  const world::Contact contact = floor_->sweep(truth_.position, d + error);
+  const double f = contact.fraction;
+  const Vec3 true_step = f * (d + error);
+  // The robot believes it moved the part of the command its wheels did before the contact stopped it.
+  odometry_ += f * d;
   truth_.path_length_m += true_step.norm();
-  truth_.position = end;
-  clock_s_ += length / platform_.speed_mps;
+  truth_.position += true_step;
+  clock_s_ += f * length / platform_.speed_mps;
   append_knot();
+  const bool onset = contact.blocked && !in_contact_;
+  if (onset) ++truth_.contacts;
+  // Still touching after a move that slid along the obstacle: the same contact goes on.
+  const double touch = floor_->radius_m() + 1e-3;
+  in_contact_ = contact.blocked || floor_->clearance_m(truth_.position, touch) < touch;
+  if (contact.blocked) {
+    ++truth_.blocked_moves;
+    result.blocked = true;
+    result.displacement_m = f * displacement_m;
+    result.contact_normal = from_vec3(contact.normal, platform_.dimensions);
+    if (contact_observer_ && onset) contact_observer_(clock_s_, truth_.position);
+  }
   if (observer_) observer_(clock_s_, truth_.position, odometry_);
+  return result;
 }
 
 void SimulatedRobot::hold(double duration_s) {

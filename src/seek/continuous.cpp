@@ -31,6 +31,10 @@ void ContinuousOptions::validate() const {
   positive(prominence_radius_m, "prominence_radius_m");
   positive(history_m, "history_m");
   positive(escape_m, "escape_m");
+  positive(follow_limit_m, "follow_limit_m");
+  positive(follow_turn_radius_m, "follow_turn_radius_m");
+  if (!(follow_press_rad >= 0.0 && follow_press_rad < 1.5))
+    throw Error("taxis.continuous.follow_press_rad: must be in [0, 1.5) rad");
   if (min_ring_packets < 1) throw Error("taxis.continuous.min_ring_packets: must be >= 1");
 }
 
@@ -152,8 +156,10 @@ namespace {
 //   seek:     fit the window's plane, steer toward its gradient, count passes over the optimum,
 //             declare arrival once the turning circle is small enough;
 //   orbit:    orbit on for estimate_path_m, then judge the orbit's centroid;
-//   scripted: a ring driven around a candidate (then judge it again), or an escape leg.
+//   scripted: a ring driven around a candidate (then judge it again), or an escape leg;
+//   follow:   the heading met an obstacle: follow its boundary until the way is open again.
 // judge() is the peak check: accept the candidate, drive its ring, or reject it and escape.
+// Every move slides along what it touches (step_by); only a seek blocked head-on follows.
 class ContinuousTaxis {
  public:
   ContinuousTaxis(const Objective& objective, const ContinuousOptions& options, robot::Drive& drive,
@@ -165,13 +171,28 @@ class ContinuousTaxis {
  private:
   // Seek: follow the gradient. Orbit: declared arrival, orbiting on to estimate the peak.
   // Scripted: drive through `waypoints_` without weaving (the ring of a peak check, an escape leg).
-  enum class Mode { kSeek, kOrbit, kScripted };
+  // Follow: along an obstacle's boundary (the heading pointed into it).
+  enum class Mode { kSeek, kOrbit, kScripted, kFollow };
+
+  // A move and what it did: slid along the obstacle after a contact.
+  struct Step {
+    VecN moved;
+    bool blocked = false;
+    VecN normal;  // of the last contact
+  };
 
   // The control step.
   void schedule();
   void move();
   void drive_weave();
   void drive_scripted();
+  void drive_follow();
+  Step step_by(const VecN& displacement);
+  // Obstacles.
+  void meet_obstacle(const VecN& normal);
+  bool follow_done();
+  void leave_wall();
+  void unstick();
   void hear();
   void update_window();
   bool out_of_budget() const;
@@ -239,6 +260,23 @@ class ContinuousTaxis {
   bool accepted_ = false;
   std::vector<Peak> rejected_;
 
+  // Boundary following.
+  VecN preferred_;          // the heading when it met the obstacle
+  VecN wall_normal_;        // of the last contact (x-y, unit)
+  double side_ = 1.0;       // follows along side_ * perp(normal)
+  VecN hit_point_;          // where it met the obstacle
+  double follow_from_path_ = 0.0;
+  bool left_hit_ = false;   // has been 1 m away from hit_point_ since
+  struct Hit {
+    VecN at;
+    double side;
+    int count;
+  };
+  std::vector<Hit> hits_;
+  VecN last_normal_;           // of the last contact
+  int stalled_ = 0;            // consecutive steps that moved under a fifth of their command
+  double commanded_m_ = 0.0;   // path commanded (bounds the run even when pressed against a wall)
+
   ContinuousResult out_;
 };
 
@@ -266,11 +304,14 @@ ContinuousResult ContinuousTaxis::run() {
   for (;;) {
     schedule();
     move();
+    if (stalled_ >= 10) unstick();
     hear();
     update_window();
     const bool spent = out_of_budget();
     if (mode_ == Mode::kScripted) {
       if (waypoints_.empty() && end_scripted_leg()) break;  // the ring's candidate accepted
+    } else if (mode_ == Mode::kFollow) {
+      if (follow_done()) mode_ = Mode::kSeek, heading_ = preferred_;
     } else if (mode_ == Mode::kOrbit && orbit()) {
       if (judge()) break;
     } else if (static_cast<int>(window_.size()) >= o_.min_packets) {
@@ -296,6 +337,8 @@ void ContinuousTaxis::schedule() {
 void ContinuousTaxis::move() {
   if (mode_ == Mode::kScripted) {
     drive_scripted();
+  } else if (mode_ == Mode::kFollow) {
+    drive_follow();
   } else {
     drive_weave();
   }
@@ -312,9 +355,31 @@ void ContinuousTaxis::drive_weave() {
   dir += slope * std::cos(phase_) * perp[0];
   if (perp.size() > 1) dir += slope * std::sin(phase_) * perp[1];
   dir /= dir.norm();
-  drive_.move_by(ds * dir);
-  phase_ += 2.0 * kPi * ds / period_m_;
-  path_ += ds;
+  const Step step = step_by(ds * dir);
+  phase_ += 2.0 * kPi * step.moved.norm() / period_m_;
+  if (step.blocked && mode_ == Mode::kSeek) meet_obstacle(step.normal);
+}
+
+// Moves by `displacement`; stopped by contact, slides on by the rest of it projected on the
+// obstacle's tangent plane (a bumper-guided holonomic base). The odometry path grows by what moved.
+ContinuousTaxis::Step ContinuousTaxis::step_by(const VecN& displacement) {
+  robot::MoveResult m = drive_.move_by(displacement);
+  commanded_m_ += displacement.norm();
+  Step out{m.displacement_m, m.blocked, m.contact_normal};
+  if (m.blocked) {
+    ++out_.contacts;
+    VecN rest = displacement - m.displacement_m;
+    rest -= rest.dot(m.contact_normal) * m.contact_normal;
+    if (rest.norm() > 1e-6) {
+      const robot::MoveResult slide = drive_.move_by(rest);
+      out.moved += slide.displacement_m;
+      if (slide.blocked) ++out_.contacts, out.normal = slide.contact_normal;
+    }
+  }
+  path_ += out.moved.norm();
+  if (out.blocked) last_normal_ = out.normal;
+  stalled_ = out.moved.norm() < 0.2 * displacement.norm() ? stalled_ + 1 : 0;
+  return out;
 }
 
 // Straight toward the next waypoint at cruise speed; a waypoint the robot cannot reach (it was
@@ -326,8 +391,7 @@ void ContinuousTaxis::drive_scripted() {
   const double step = std::min(ds, to.norm());
   if (step > 1e-9) {
     heading_ = to / to.norm();
-    drive_.move_by(step * heading_);
-    path_ += step;
+    step_by(step * heading_);
   }
   const double moved = (drive_.odometry() - before).norm();
   if (to.norm() <= ds || moved < 0.5 * step) waypoints_.pop_front();
@@ -362,7 +426,91 @@ void ContinuousTaxis::update_window() {
 }
 
 bool ContinuousTaxis::out_of_budget() const {
-  return path_ >= o_.max_path_m || (o_.time_budget_s > 0 && drive_.now_s() >= o_.time_budget_s);
+  return path_ >= o_.max_path_m || commanded_m_ >= 2.0 * o_.max_path_m ||
+         (o_.time_budget_s > 0 && drive_.now_s() >= o_.time_budget_s);
+}
+
+// ---- Obstacles.
+
+// x-y rotation of v by angle a (z kept).
+VecN rotated_xy(const VecN& v, double a) {
+  VecN out = v;
+  out.x() = std::cos(a) * v.x() - std::sin(a) * v.y();
+  out.y() = std::sin(a) * v.x() + std::cos(a) * v.y();
+  return out;
+}
+
+// The seek's heading met an obstacle with contact normal `normal`. Head-on (the heading points
+// into it) on a 2D floor: follow the boundary on the side turning least from the heading, or the
+// other side when it met this place before; a third time there, leave the wall at once.
+void ContinuousTaxis::meet_obstacle(const VecN& normal) {
+  if (p_ != 2 || !(heading_.dot(normal) < 0.0)) return;  // glancing: the slide carries it on
+  preferred_ = heading_;
+  wall_normal_ = normal / normal.norm();
+  hit_point_ = drive_.odometry();
+  const VecN along = rotated_xy(wall_normal_, kPi / 2);
+  side_ = along.dot(preferred_) >= 0.0 ? 1.0 : -1.0;
+  Hit* before = nullptr;
+  for (auto& h : hits_)
+    if ((h.at - hit_point_).norm() <= 1.0) before = &h;
+  if (before != nullptr) {
+    if (++before->count >= 3) {
+      leave_wall();
+      return;
+    }
+    side_ = -before->side;
+    before->side = side_;
+  } else {
+    hits_.push_back({hit_point_, side_, 1});
+  }
+  follow_from_path_ = path_;
+  left_hit_ = false;
+  ++out_.walls_followed;
+  mode_ = Mode::kFollow;
+}
+
+// One step along the boundary: heading along it, pressed into it by follow_press_rad; contact
+// gives the surface's normal, no contact (a corner, a door jamb) arcs the normal around toward it.
+void ContinuousTaxis::drive_follow() {
+  const double ds = o_.speed_mps * o_.control_period_s;
+  const VecN along = side_ * rotated_xy(wall_normal_, kPi / 2);
+  const VecN dir = std::cos(o_.follow_press_rad) * along - std::sin(o_.follow_press_rad) * wall_normal_;
+  const Step step = step_by(ds * dir);
+  if (step.blocked && step.normal.head<2>().norm() > 0.5) {
+    wall_normal_ = step.normal / step.normal.norm();
+  } else {
+    wall_normal_ = rotated_xy(wall_normal_, side_ * std::max(step.moved.norm(), 0.5 * ds) / o_.follow_turn_radius_m);
+  }
+  heading_ = along;
+  const VecN here = drive_.odometry();
+  if ((here - hit_point_).norm() > 1.0) left_hit_ = true;
+}
+
+// Following ends when the surface no longer faces the preferred direction (seek on along it), or
+// leaves the wall when it has followed too long or come back around to where it met it.
+bool ContinuousTaxis::follow_done() {
+  if (preferred_.dot(wall_normal_) > 0.0) return true;
+  const bool circled = left_hit_ && (drive_.odometry() - hit_point_).norm() < 0.5;
+  if (circled || path_ - follow_from_path_ > o_.follow_limit_m) leave_wall();
+  return false;
+}
+
+// A straight leg away from the wall along its normal (then seek anew).
+void ContinuousTaxis::leave_wall() {
+  waypoints_ = {drive_.odometry() + o_.escape_m * wall_normal_};
+  verifying_ = false;
+  mode_ = Mode::kScripted;
+}
+
+// Ten steps in a row that hardly moved (wedged in a corner, or pressing where no slide helps): a
+// straight leg in a random direction away from the last contact, then seek anew.
+void ContinuousTaxis::unstick() {
+  VecN d = random_unit(p_, rng_);
+  if (last_normal_.size() == p_ && d.dot(last_normal_) < 0.0) d -= 2.0 * d.dot(last_normal_) * last_normal_;
+  waypoints_ = {drive_.odometry() + o_.escape_m * d};
+  verifying_ = false;
+  mode_ = Mode::kScripted;
+  stalled_ = 0;
 }
 
 // ---- The phases.

@@ -30,17 +30,21 @@ class LegRunner {
       : objective_(objective), options_(o), drive_(drive), source_(source), observer_(observer) {}
 
   /// Moves to iterate + offset (odometry frame), discarding what is heard on the way.
-  void go_to(const VecN& target_odometry) {
-    drive_.move_by(target_odometry - drive_.odometry());
+  robot::MoveResult go_to(const VecN& target_odometry) {
+    const robot::MoveResult m = drive_.move_by(target_odometry - drive_.odometry());
     drain();
+    return m;
   }
 
-  /// Collects the objective's observations of one leg relative to `iterate`.
-  void run_leg(const optim::ProbeLeg& leg, int index, const VecN& iterate, std::vector<optim::Observation>& out) {
+  /// Collects the objective's observations of one leg relative to `iterate`; returns what its
+  /// sweep did (a stand: not blocked).
+  robot::MoveResult run_leg(const optim::ProbeLeg& leg, int index, const VecN& iterate,
+                            std::vector<optim::Observation>& out) {
     const VecN from = iterate + leg.from.head(iterate.size());
     go_to(from);
+    robot::MoveResult swept{VecN::Zero(iterate.size()), false, VecN::Zero(iterate.size())};
     if (leg.sweep) {
-      drive_.move_by(leg.to.head(iterate.size()) - leg.from.head(iterate.size()));
+      swept = drive_.move_by(leg.to.head(iterate.size()) - leg.from.head(iterate.size()));
     } else {
       // n packets from each node involved arrive in about n / rate (+ one period of phase).
       drive_.hold((leg.packets + 0.5) / options_.packet_rate_hz);
@@ -52,6 +56,7 @@ class LegRunner {
     const double gap = 1.0 / options_.packet_rate_hz;
     append_observations(objective_, readings_, index, gap,
                         [&](double t) { return Eigen::VectorXd(drive_.odometry_at(t) - iterate); }, out);
+    return swept;
   }
 
   /// Stands at `where` until `packets` observations of the objective are heard (or 4x their
@@ -256,9 +261,13 @@ EpisodeSummary run_chemotaxis(const Objective& objective, const EpisodeOptions& 
     obs.clear();
     // Measure while running; top up standing if the run heard too few packets.
     optim::ProbeLeg run{Eigen::VectorXd::Zero(move.size()), move, true, o.chemotaxis_packets};
-    legs.run_leg(run, 0, drive.odometry(), obs);
+    const robot::MoveResult ran = legs.run_leg(run, 0, drive.odometry(), obs);
+    if (ran.blocked) {  // tumbles on contact, away from what it touched
+      chemo.bump(Eigen::VectorXd(ran.contact_normal), rng);
+      ++out.contacts;
+    }
     if (static_cast<int>(obs.size()) < o.chemotaxis_packets) legs.run_leg(stand, 0, drive.odometry(), obs);
-    distance += move.norm();
+    distance += ran.displacement_m.norm();
     if (observer.on_iterate) observer.on_iterate(m + 1, drive.odometry());
     out.iterations = m + 1;
   }
@@ -288,6 +297,7 @@ EpisodeSummary run_episode(const Objective& objective, const EpisodeOptions& opt
     out.arrived = r.arrived;
     out.uncertainty_m = r.uncertainty_m;
     out.rejected_peaks = r.rejected_peaks;
+    out.contacts = r.contacts;
     return out;
   }
   if (options.algorithm == Algorithm::kChemotaxis)

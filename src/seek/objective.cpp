@@ -55,8 +55,9 @@ Vec3 large_scale_optimum(const Objective& objective, const radio::Channel& chann
 }
 
 Ascent large_scale_ascent(const Objective& objective, const radio::Channel& channel, const Vec3& start,
-                            const Vec3& lo, const Vec3& hi, int dims, const Vec3& target, double stop_within_m,
-                            double step_m, double max_path_m) {
+                          const world::FloorPlan& floor, const Vec3& target, double stop_within_m, double step_m,
+                          double max_path_m) {
+  const int dims = floor.dimensions();
   const double ascend = sense(objective) == optim::Sense::kMaximize ? 1.0 : -1.0;
   auto f = [&](const Vec3& x) { return ascend * large_scale_value(objective, channel, x); };
   const double h = 0.5 * step_m;
@@ -64,7 +65,7 @@ Ascent large_scale_ascent(const Objective& objective, const radio::Channel& chan
   double best = f(x);
   int since_best = 0;
   double path = 0.0;
-  for (; path < max_path_m && since_best < 40; path += step_m) {
+  while (path < max_path_m && since_best < 40) {
     if ((x - target).norm() <= stop_within_m) return {x, path, true};
     Vec3 g = Vec3::Zero();
     for (int i = 0; i < dims; ++i) {
@@ -73,8 +74,19 @@ Ascent large_scale_ascent(const Objective& objective, const radio::Channel& chan
       g[i] = (f(x + e) - f(x - e)) / (2.0 * h);
     }
     if (!(g.norm() > 1e-9)) break;  // flat: no gradient to follow
-    x += step_m * g / g.norm();
-    for (int i = 0; i < dims; ++i) x[i] = std::clamp(x[i], lo[i], hi[i]);
+    // The step, and where contact stops it, the rest slid along the obstacle's tangent plane.
+    Vec3 step = step_m * g / g.norm();
+    const Vec3 before = x;
+    for (int slide = 0; slide < 2; ++slide) {
+      const world::Contact c = floor.sweep(x, step);
+      x += c.fraction * step;
+      if (!c.blocked) break;
+      step = (1.0 - c.fraction) * step;
+      step -= step.dot(c.normal) * c.normal;
+    }
+    const double moved = (x - before).norm();
+    path += moved;
+    if (moved < 1e-9) break;  // pressed into a corner: stuck
     const double v = f(x);
     if (v > best) best = v, best_x = x, since_best = 0;
     else ++since_best;

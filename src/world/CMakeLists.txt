@@ -6,4 +6,5 @@ rftaxis_module(world
     floor_plan.cpp
     grid_edges.cpp
     grid_planner.cpp
+    costmap.cpp
   DEPS core)

@@ -212,4 +212,24 @@ double FloorPlan::clearance_m(const Vec3& p, double reach_m) const {
   return c;
 }
 
+int FloorPlan::crossings(const Vec3& a, const Vec3& b) const {
+  const Vec2 p = a.head<2>(), q = b.head<2>();
+  auto cross = [](const Vec2& u, const Vec2& v) { return u.x() * v.y() - u.y() * v.x(); };
+  std::vector<std::size_t> crossed;  // a barrier sits in several buckets: count it once
+  for_each_near(p.cwiseMin(q), p.cwiseMax(q), [&](const Barrier& w) {
+    const Vec2 r = q - p, s = w.to - w.from;
+    const double denom = cross(r, s);
+    if (denom == 0.0) return;  // parallel
+    const double t = cross(w.from - p, s) / denom, u = cross(w.from - p, r) / denom;
+    if (!(t > 0.0 && t < 1.0 && u > 0.0 && u < 1.0)) return;
+    if (dims_ == 3) {
+      const double z = a.z() + t * (b.z() - a.z());
+      if (z < w.z_min_m || z > w.z_max_m) return;
+    }
+    crossed.push_back(static_cast<std::size_t>(&w - barriers_.data()));
+  });
+  std::sort(crossed.begin(), crossed.end());
+  return static_cast<int>(std::unique(crossed.begin(), crossed.end()) - crossed.begin());
+}
+
 }  // namespace rftaxis::world

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "rftaxis/core/error.hpp"
 #include "rftaxis/robot/simulated_robot.hpp"
 
 namespace rftaxis::robot {
@@ -17,9 +18,13 @@ radio::ChannelSpec one_node() {
 PlatformSpec ground(double motor_noise) {
   PlatformSpec p;
   p.motor_noise = motor_noise;
-  p.bounds_min = Vec3(0, 0, 0);
-  p.bounds_max = Vec3(20, 20, 0);
   return p;
+}
+
+// The 20 m x 20 m floor, no walls, a point robot.
+const world::FloorPlan& open_floor() {
+  static const world::FloorPlan floor({}, Vec3(0, 0, 0), Vec3(20, 20, 0), 2, 0.0);
+  return floor;
 }
 
 // Motor noise is a random walk: after a move of length L the position error per axis has variance
@@ -31,7 +36,7 @@ TEST(SimulatedRobot, MotorNoiseVarianceGrowsWithDistance) {
   const int n = 4000;
   double sum2 = 0;
   for (int i = 0; i < n; ++i) {
-    SimulatedRobot r(ch, m, ground(sigma), Vec3(5, 5, 0), derive_seed(1, static_cast<std::uint64_t>(i)), 2);
+    SimulatedRobot r(ch, m, ground(sigma), open_floor(), Vec3(5, 5, 0), derive_seed(1, static_cast<std::uint64_t>(i)), 2);
     VecN d(2);
     d << length, 0.0;
     r.move_by(d);
@@ -43,15 +48,40 @@ TEST(SimulatedRobot, MotorNoiseVarianceGrowsWithDistance) {
   EXPECT_NEAR(var, expected, 5 * expected * std::sqrt(2.0 / n));
 }
 
-TEST(SimulatedRobot, StaysInsideBoundsAndOdometryFeelsTheClip) {
+TEST(SimulatedRobot, StopsAtTheBoundsAndOdometryFeelsTheContact) {
   const auto ch = radio::Channel::realize(one_node(), 1);
-  SimulatedRobot r(ch, radio::MeasurementSpec{}, ground(0.0), Vec3(18, 5, 0), 1, 2);
+  SimulatedRobot r(ch, radio::MeasurementSpec{}, ground(0.0), open_floor(), Vec3(18, 5, 0), 1, 2);
   VecN d(2);
   d << 10.0, 0.0;
-  r.move_by(d);
-  EXPECT_DOUBLE_EQ(r.truth().position.x(), 20.0);
-  EXPECT_DOUBLE_EQ(r.odometry().x(), 2.0);
-  EXPECT_DOUBLE_EQ(r.truth().path_length_m, 2.0);
+  const MoveResult m = r.move_by(d);
+  EXPECT_TRUE(m.blocked);
+  EXPECT_NEAR(r.truth().position.x(), 20.0, 2 * world::FloorPlan::skin_m);
+  EXPECT_NEAR(r.odometry().x(), 2.0, 2 * world::FloorPlan::skin_m);
+  EXPECT_NEAR(m.displacement_m.x(), r.odometry().x(), 1e-12);
+  EXPECT_NEAR(m.contact_normal.x(), -1.0, 1e-12);
+  EXPECT_NEAR(r.truth().path_length_m, 2.0, 2 * world::FloorPlan::skin_m);
+  EXPECT_NEAR(r.now_s(), 2.0 / 0.5, 1e-5);  // it stopped at contact: no time spent pushing
+  EXPECT_EQ(r.truth().contacts, 1);
+}
+
+// A blocking wall stops the robot (with motor noise) at contact, however long the command, and the
+// robot's odometry is the commanded fraction: its error is that fraction of the motor error.
+TEST(SimulatedRobot, AWallStopsTheRobotAtContact) {
+  const auto ch = radio::Channel::realize(one_node(), 1);
+  const world::FloorPlan floor({{Vec2(10, 0), Vec2(10, 20)}}, Vec3(0, 0, 0), Vec3(20, 20, 0), 2, 0.2);
+  for (std::uint64_t seed = 1; seed <= 50; ++seed) {
+    SimulatedRobot r(ch, radio::MeasurementSpec{}, ground(0.05), floor, Vec3(5, 10, 0), seed, 2);
+    VecN d(2);
+    d << 100.0, 0.0;
+    const MoveResult m = r.move_by(d);
+    ASSERT_TRUE(m.blocked);
+    EXPECT_LE(r.truth().position.x(), 10.0 - 0.2);
+    EXPECT_GE(r.truth().position.x(), 10.0 - 0.2 - 1e-5);
+    EXPECT_NEAR(m.contact_normal.x(), -1.0, 1e-12);
+    EXPECT_NEAR(m.displacement_m.y(), 0.0, 1e-12);  // the robot believes it drove straight
+    EXPECT_TRUE(floor.free(r.truth().position));
+  }
+  EXPECT_THROW(SimulatedRobot(ch, radio::MeasurementSpec{}, ground(0.0), floor, Vec3(9.9, 10, 0), 1, 2), Error);
 }
 
 // Standing still: packets at the packet rate, same fading (none here), new noise; the mean is
@@ -59,7 +89,7 @@ TEST(SimulatedRobot, StaysInsideBoundsAndOdometryFeelsTheClip) {
 TEST(SimulatedRobot, StandingStillGivesRepeatedSamplesAtThePacketRate) {
   const auto ch = radio::Channel::realize(one_node(), 1);
   const radio::MeasurementSpec m{2.0, 0.0, -120.0, 30.0, 0.0};
-  SimulatedRobot r(ch, m, ground(0.0), Vec3(5, 10, 0), 1, 2);
+  SimulatedRobot r(ch, m, ground(0.0), open_floor(), Vec3(5, 10, 0), 1, 2);
   r.hold(100.0);
   std::vector<RssiReading> out;
   r.poll(r.now_s(), out);
@@ -81,7 +111,7 @@ TEST(SimulatedRobot, PacketsAlongTheWayAreTakenOnThePath) {
   spec.fading.model = radio::FadingSpec::Model::kMultipath;
   const auto ch = radio::Channel::realize(spec, 3);
   const radio::MeasurementSpec exact{0.0, 0.0, -200.0, 30.0, 0.0};
-  SimulatedRobot r(ch, exact, ground(0.0), Vec3(2, 2, 0), 1, 2);
+  SimulatedRobot r(ch, exact, ground(0.0), open_floor(), Vec3(2, 2, 0), 1, 2);
   VecN d(2);
   d << 3.0, 0.0;
   r.move_by(d);
@@ -107,7 +137,7 @@ TEST(SimulatedRobot, HoverJitterTurnsFadingIntoNoise) {
     PlatformSpec p = ground(0.0);
     p.flying = jitter > 0;
     p.hover_jitter_m = jitter;
-    SimulatedRobot r(ch, exact, p, Vec3(4, 4, 0), 1, 2);
+    SimulatedRobot r(ch, exact, p, open_floor(), Vec3(4, 4, 0), 1, 2);
     r.hold(60.0);
     std::vector<RssiReading> out;
     r.poll(r.now_s(), out);

@@ -46,15 +46,38 @@ TEST(LargeScaleAscent, WithoutShadowingReachesTheNodeThroughAWall) {
   spec.nodes = {{"a", Vec3(16, 12, 0), 20.0}};
   const auto ch = radio::Channel::realize(spec, 1);
   const double step = 0.05;
-  const auto ascent = large_scale_ascent(SeekObjective{0}, ch, Vec3(3, 4, 0), Vec3(0, 0, 0), Vec3(20, 20, 0), 2,
-                                         Vec3(16, 12, 0), 0.0, step);
+  const world::FloorPlan open({}, Vec3(0, 0, 0), Vec3(20, 20, 0), 2, 0.0);  // a radio-only wall
+  const auto ascent = large_scale_ascent(SeekObjective{0}, ch, Vec3(3, 4, 0), open, Vec3(16, 12, 0), 0.0, step);
   EXPECT_LE((ascent.end - Vec3(16, 12, 0)).norm(), 1.0 + 2 * step);  // d0 plus the last step's overshoot
   // A radial field: the ascent runs straight at the node, |start - node| - d0, to within a step.
   EXPECT_NEAR(ascent.path_m, (Vec3(16, 12, 0) - Vec3(3, 4, 0)).norm() - 1.0, 2 * step);
-  const auto reach = large_scale_ascent(SeekObjective{0}, ch, Vec3(3, 4, 0), Vec3(0, 0, 0), Vec3(20, 20, 0), 2,
-                                        Vec3(16, 12, 0), 2.0, step);
+  const auto reach = large_scale_ascent(SeekObjective{0}, ch, Vec3(3, 4, 0), open, Vec3(16, 12, 0), 2.0, step);
   EXPECT_TRUE(reach.reached);
   EXPECT_NEAR(reach.path_m, (Vec3(16, 12, 0) - Vec3(3, 4, 0)).norm() - 2.0, 2 * step);
+}
+
+// A wall that blocks: the ascent presses against it and slides along its tangent toward the node's
+// height. With a door at its end (y > 14, the node at y = 17) the slide carries it round to the node;
+// without one it ends against the wall,
+// its centre exactly the robot's radius from it (to the contact skin), not through it.
+TEST(LargeScaleAscent, SlidesAlongABlockingWallThroughItsDoorOrStopsAtIt) {
+  radio::ChannelSpec spec;
+  spec.path_loss = radio::LogDistancePathLoss{3.0, 1.0, 40.0};
+  spec.walls = {{Vec2(10, 0), Vec2(10, 14), 8.0}};
+  spec.nodes = {{"a", Vec3(16, 17, 0), 20.0}};
+  const auto ch = radio::Channel::realize(spec, 1);
+  const double r = 0.2;
+  const world::FloorPlan door({{Vec2(10, 0), Vec2(10, 14)}}, Vec3(0, 0, 0), Vec3(20, 20, 0), 2, r);
+  const auto through = large_scale_ascent(SeekObjective{0}, ch, Vec3(3, 10, 0), door, Vec3(16, 17, 0), 1.0);
+  EXPECT_TRUE(through.reached);
+  // Its path is at least the geodesic round the wall's end (10, 14) dilated by r, less the radius 1 m.
+  const Vec2 corner(10, 14 + r);
+  EXPECT_GE(through.path_m, (corner - Vec2(3, 10)).norm() + (Vec2(16, 17) - corner).norm() - 1.0 - 1e-9);
+  const world::FloorPlan closed({{Vec2(10, 0), Vec2(10, 20)}}, Vec3(0, 0, 0), Vec3(20, 20, 0), 2, r);
+  const auto stuck = large_scale_ascent(SeekObjective{0}, ch, Vec3(3, 10, 0), closed, Vec3(16, 17, 0), 1.0);
+  EXPECT_FALSE(stuck.reached);
+  EXPECT_LE(stuck.end.x(), 10.0 - r);
+  EXPECT_NEAR(stuck.end.x(), 10.0 - r, 1e-3);
 }
 
 // With strong shadowing some starts are trapped; every end point is then a local peak: nothing
@@ -69,7 +92,7 @@ TEST(LargeScaleAscent, EndsAtTheNodeOrAtALocalPeak) {
   int trapped = 0;
   for (int i = 0; i < 20; ++i) {
     const Vec3 start(1.0 + 2.0 * i, i % 2 ? 3.0 : 17.0, 0.0);
-    const auto ascent = large_scale_ascent(SeekObjective{0}, ch, start, lo, hi, 2, node, 1.0);
+    const auto ascent = large_scale_ascent(SeekObjective{0}, ch, start, world::FloorPlan({}, lo, hi, 2, 0.0), node, 1.0);
     const Vec3 end = ascent.end;
     EXPECT_EQ(ascent.reached, (end - node).norm() <= 1.0);
     if (ascent.reached) continue;

@@ -7,12 +7,15 @@
 #include <cstdint>
 #include <functional>
 #include <limits>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "rftaxis/experiment/scenario.hpp"
 #include "rftaxis/experiment/statistics.hpp"
 #include "rftaxis/seek/objective.hpp"
+#include "rftaxis/world/floor_plan.hpp"
+#include "rftaxis/world/grid_planner.hpp"
 
 namespace rftaxis::experiment {
 
@@ -24,6 +27,12 @@ struct EpisodeResult {
   double estimate_error_m = 0.0;///< |reported estimate (mapped by local odometry) - optimum|
   double path_length_m = 0.0;   ///< true distance moved
   double straight_m = 0.0;      ///< |start - optimum|
+  /// The shortest obstacle-free path from the start to within success_radius_m of the optimum, on
+  /// the navigation grid (Floor::planner; inf when there is none): what path and reach ratios are
+  /// measured against.
+  double geodesic_m = 0.0;
+  long contacts = 0;            ///< moves the world stopped (the simulator's count)
+  long wall_crossings = 0;      ///< true path segments crossing a blocking barrier: 0 unless a bug
   double success_radius_m = 1.0;
   double reach_path_m = std::numeric_limits<double>::infinity();  ///< path until first within radius
   long packets = 0;             ///< packets the algorithm consumed
@@ -39,16 +48,16 @@ struct EpisodeResult {
   bool ascent_reaches = false;
   double ascent_reach_path_m = std::numeric_limits<double>::infinity();  ///< that ascent's reach path
   std::string termination;
-  double path_ratio() const { return straight_m > 0 ? path_length_m / straight_m : 0.0; }
-  double reach_ratio() const { return straight_m > 0 ? reach_path_m / straight_m : 0.0; }
+  double path_ratio() const { return geodesic_m > 0 ? path_length_m / geodesic_m : 0.0; }
+  double reach_ratio() const { return geodesic_m > 0 ? reach_path_m / geodesic_m : 0.0; }
   /// The reach ratio of a pass the robot itself noticed: its whole path over the straight distance
   /// when it declared it was there (continuous: arrival; SA: the stopping rule) and was right
-  /// (success); inf otherwise (it never noticed, or was wrong).
+  /// (success); inf otherwise (it never noticed, or was wrong). Against the geodesic, as all ratios.
   double noticed_reach_ratio() const {
     return arrived && success ? path_ratio() : std::numeric_limits<double>::infinity();
   }
   /// The reach ratio of a perfect gradient follower in this world (inf where it is trapped).
-  double ascent_reach_ratio() const { return straight_m > 0 ? ascent_reach_path_m / straight_m : 0.0; }
+  double ascent_reach_ratio() const { return geodesic_m > 0 ? ascent_reach_path_m / geodesic_m : 0.0; }
 };
 
 /// A full trace of one episode, for --trajectory and pictures.
@@ -71,9 +80,24 @@ struct Trace {
   std::vector<Move> moves;
   std::vector<Iterate> iterates;
   std::vector<Sample> samples;
+  std::vector<Vec3> contacts;  ///< true positions where a move was stopped
   Vec3 optimum = Vec3::Zero();
   Vec3 estimate_true = Vec3::Zero();
 };
+
+/// What every episode of a scenario shares: the floor plan the robot meets and the navigation grid
+/// over it (its blocked cells inflated by the robot's radius plus kNavigationMargin_m).
+struct Floor {
+  world::FloorPlan plan;
+  world::GridPlanner planner;
+};
+/// The navigation grid's clearance beyond the robot's radius [m] (covers the grid's own
+/// discretisation, half a cell diagonal, plus a little odometry drift).
+inline constexpr double kNavigationMargin_m = 0.1;
+/// Builds it (grid at the map's resolution, or 0.1 m). Throws ConfigError (key robot.start /
+/// nodes[i].position) when no free path leads from the start to within success_radius_m of a
+/// seek node.
+std::shared_ptr<const Floor> make_floor(const Scenario& scenario);
 
 /// The seed of episode `index` under master seed `seed`.
 std::uint64_t episode_seed(std::uint64_t master_seed, std::uint64_t index);
@@ -86,8 +110,9 @@ radio::Channel episode_channel(const Scenario& scenario, std::uint64_t master_se
 seek::Objective make_objective(const Scenario& scenario, const radio::Channel& channel);
 
 /// Runs one episode of the scenario (environment and noise from episode_seed). Thread-safe.
+/// `floor`: the scenario's (make_floor), built here when null.
 EpisodeResult run_scenario_episode(const Scenario& scenario, std::uint64_t master_seed, std::uint64_t index,
-                                   Trace* trace = nullptr);
+                                   Trace* trace = nullptr, const Floor* floor = nullptr);
 
 /// Streaming summary of a Monte Carlo run.
 struct MonteCarloSummary {
@@ -98,6 +123,8 @@ struct MonteCarloSummary {
   double fraction(std::uint64_t n) const { return runs ? static_cast<double>(n) / static_cast<double>(runs) : 0.0; }
   Quantiles final_error_m, estimate_error_m, path_length_m, path_ratio, reach_ratio, packets, time_s;
   Quantiles noticed_reach_ratio;  ///< EpisodeResult::noticed_reach_ratio
+  Quantiles geodesic_m, contacts;
+  std::uint64_t wall_crossings = 0;  ///< summed over episodes (must be 0)
   Quantiles ascent_reach_ratio;  ///< of the noise-free steepest ascent (inf where trapped)
   double success_rate() const { return runs ? static_cast<double>(successes) / static_cast<double>(runs) : 0.0; }
   void add(const EpisodeResult& r);

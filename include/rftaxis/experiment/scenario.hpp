@@ -4,12 +4,15 @@
 // completely (unknown keys, wrong types, impossible values) and reports file, line, key and why.
 #include <cstdint>
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "rftaxis/core/vec.hpp"
 #include "rftaxis/radio/channel.hpp"
+#include "rftaxis/world/floor_plan.hpp"
+#include "rftaxis/world/grid.hpp"
 #include "rftaxis/radio/measurement.hpp"
 
 namespace rftaxis::experiment {
@@ -18,6 +21,16 @@ struct WorldSpec {
   int dimensions = 2;
   Vec3 bounds_min = Vec3::Zero();  ///< [m]; z ignored in 2D.
   Vec3 bounds_max = Vec3(30, 20, 0);
+  /// The walls that block the robot (blocks_robot), world frame; with map_outline and the bounds,
+  /// what the robot meets (experiment::make_floor_plan).
+  std::vector<world::Barrier> barriers;
+  std::vector<bool> wall_blocks;  ///< per radio wall (channel.walls): it blocks the robot
+  /// world.map: the outline of the map's blocked (occupied or unknown) cells, as barriers.
+  std::vector<world::Barrier> map_outline;
+  std::string map_file;            ///< world.map as given (empty: none)
+  double map_resolution_m = 0.0;   ///< its cell size (0: no map)
+  double map_loss_db = 0.0;        ///< world.map_loss_db
+  std::shared_ptr<const world::OccupancyGrid> map_grid;  ///< the map read (null: none)
   bool contains(const Vec3& p) const;
   Vec3 clamp(const Vec3& p) const;
 };
@@ -31,6 +44,9 @@ struct RobotSpec {
   double motor_noise = 0.02;
   /// Flying only: std. dev. of hover position jitter around the commanded point, per axis [m].
   double hover_jitter_m = 0.0;
+  /// The robot's footprint: a disc of this radius (a vertical cylinder of radius and half-height
+  /// r in 3D) that no obstacle may enter [m].
+  double radius_m = 0.2;
 };
 
 struct GainsSpec {
@@ -116,6 +132,9 @@ Scenario parse_scenario(const std::string& yaml, const std::string& source,
 /// The built-in default scenario (an office with walls, shadowing and multipath, ground robot).
 Scenario default_scenario(const std::vector<Override>& overrides = {});
 const std::string& default_scenario_yaml();
+
+/// What blocks the scenario's robot: world.barriers and the bounds, met by a disc of robot.radius_m.
+world::FloorPlan make_floor_plan(const Scenario& scenario);
 
 std::string to_string(TaxisSpec::Algorithm a);
 std::string to_string(TaxisSpec::Estimator e);

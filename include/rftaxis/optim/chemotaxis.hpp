@@ -34,6 +34,10 @@ class Chemotaxis {
   explicit Chemotaxis(ChemotaxisOptions options);
 
   Eigen::VectorXd next_move(double value, Rng& rng);
+  /// The run was stopped by contact with surface normal `normal` (unit, toward the robot): tumble
+  /// to a heading uniform over the half circle/sphere facing away from it (heading . normal > 0).
+  /// The next next_move keeps it unless the value then worsened.
+  void bump(const Eigen::VectorXd& normal, Rng& rng);
 
   const Eigen::VectorXd& heading() const { return heading_; }  ///< unit vector (empty at start)
   int moves() const { return moves_; }

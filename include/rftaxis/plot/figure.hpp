@@ -40,7 +40,9 @@ struct Heatmap {
   double x0 = 0, y0 = 0, dx = 1, dy = 1;  ///< Centre of cell (0,0) and spacing [m].
   int nx = 0, ny = 0;
   std::vector<double> values;  ///< nx * ny values.
-  std::vector<Segment> walls;
+  std::vector<Segment> walls;       ///< walls that block the robot (and attenuate): solid black
+  std::vector<Segment> partitions;  ///< radio-only walls (the robot passes): dashed grey
+  std::vector<Segment> obstacles;   ///< other obstacles (a map's blocked cells' outlines): dark grey
   std::vector<Marker> markers;
   std::vector<Series> paths;  ///< Drawn over the map (trajectories).
   int width_px = 1100, height_px = 800;

@@ -26,12 +26,23 @@ class RssiSource {
   virtual void poll(double until_s, std::vector<RssiReading>& out) = 0;
 };
 
+/// What a move did, as the base senses it: the displacement its odometry measured, and whether it
+/// was stopped by contact (a bumper) before the end, with the direction of that contact.
+struct MoveResult {
+  VecN displacement_m;  ///< achieved, odometry frame (the command's when not blocked)
+  bool blocked = false;
+  /// Blocked: unit vector from the obstacle toward the robot, odometry frame (a bumper ring's
+  /// contact direction). Zero otherwise.
+  VecN contact_normal;
+};
+
 /// How the robot moves. Displacements are in the local odometry frame; calls block until done.
 class Drive {
  public:
   virtual ~Drive() = default;
-  /// Moves by `displacement_m` at the platform's speed (the robot measures while it moves).
-  virtual void move_by(const VecN& displacement_m) = 0;
+  /// Moves by `displacement_m` at the platform's speed (the robot measures while it moves), or
+  /// until it is stopped by contact; says which.
+  virtual MoveResult move_by(const VecN& displacement_m) = 0;
   /// Stays where it is for `duration_s` (hovering, for a flying robot).
   virtual void hold(double duration_s) = 0;
   /// The robot's clock [s].

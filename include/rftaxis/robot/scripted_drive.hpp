@@ -77,7 +77,7 @@ class ScriptedDrive final : public Drive {
   /// Throws rftaxis::Error when d is not finite or not of the drive's dimension: a robot must
   /// never be sent an undefined move. A zero move is a no-op (no time, no command), as in the
   /// simulator.
-  void move_by(const VecN& displacement_m) override;
+  MoveResult move_by(const VecN& displacement_m) override;
   /// Throws rftaxis::Error unless duration_s >= 0 and finite.
   void hold(double duration_s) override;
   double now_s() const override;

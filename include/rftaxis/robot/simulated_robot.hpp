@@ -3,9 +3,12 @@
 // true state, so the taxis loop runs unchanged on simulation and on hardware.
 //
 // Motion (docs/models.md, "Robot"): a commanded move by d ends at x + d + e with
-// e ~ N(0, motor_noise^2 |d| I) (a random walk in the distance moved), then clipped to the world
-// bounds. Odometry integrates what the robot believes it did (the commanded move, shortened where
-// it was clipped): exact over one move up to e, drifting globally like a random walk.
+// e ~ N(0, motor_noise^2 |d| I) (a random walk in the distance moved) unless the robot's disc meets
+// an obstacle of the floor plan (a blocking wall, a map's blocked cell, the bounds) on the way: then
+// it stops at contact, a fraction f of the way (world::FloorPlan::sweep, exact however long the
+// move). Odometry integrates what the robot believes it did, f times the commanded move: exact over
+// one move up to f e, drifting globally like a random walk. move_by reports f d, the contact and its
+// direction (MoveResult), as a base with wheel encoders and a bumper ring senses them.
 // Packets: every node transmits at packet_rate_hz from its own phase; the reading is the channel at
 // the antenna position at that instant (the true path, interpolated), through the receiver model.
 // A flying robot's antenna is displaced by hover jitter, i.i.d. N(0, hover_jitter_m^2) per axis and
@@ -19,6 +22,7 @@
 #include "rftaxis/radio/channel.hpp"
 #include "rftaxis/radio/measurement.hpp"
 #include "rftaxis/robot/interfaces.hpp"
+#include "rftaxis/world/floor_plan.hpp"
 
 namespace rftaxis::robot {
 
@@ -27,7 +31,6 @@ struct PlatformSpec {
   double speed_mps = 0.5;
   double motor_noise = 0.02;      ///< [m / sqrt(m)]
   double hover_jitter_m = 0.0;    ///< flying only
-  Vec3 bounds_min = Vec3::Zero(), bounds_max = Vec3::Zero();
   int dimensions = 2;
   void validate() const;
 };
@@ -37,16 +40,23 @@ struct TrueState {
   Vec3 position = Vec3::Zero();
   double path_length_m = 0.0;  ///< true distance moved
   long packets_sent = 0, packets_received = 0;
+  /// Times the robot came into contact with an obstacle: a blocked move after a move that ended
+  /// clear of every obstacle (more than 1 mm beyond its radius); a robot pressing or sliding along
+  /// a wall for many moves makes one contact.
+  long contacts = 0;
+  long blocked_moves = 0;      ///< moves stopped by an obstacle
 };
 
 class SimulatedRobot final : public Drive, public RssiSource {
  public:
-  /// The channel must outlive the robot. motor/sensor seeds: independent streams.
+  /// The channel and the floor plan must outlive the robot. motor/sensor seeds: independent
+  /// streams. Throws rftaxis::Error when the start is not free on the floor plan.
   SimulatedRobot(const radio::Channel& channel, const radio::MeasurementSpec& measurement, PlatformSpec platform,
-                 const Vec3& start, std::uint64_t motor_seed, std::uint64_t sensor_seed);
+                 const world::FloorPlan& floor, const Vec3& start, std::uint64_t motor_seed,
+                 std::uint64_t sensor_seed);
 
   // Drive
-  void move_by(const VecN& displacement_m) override;
+  MoveResult move_by(const VecN& displacement_m) override;
   void hold(double duration_s) override;
   double now_s() const override { return clock_s_; }
   VecN odometry_at(double time_s) const override;
@@ -64,6 +74,9 @@ class SimulatedRobot final : public Drive, public RssiSource {
   /// Called for every packet received, with where the antenna really was (hover jitter included).
   using PacketObserver = std::function<void(const RssiReading&, const Vec3& antenna)>;
   void set_packet_observer(PacketObserver observer) { packet_observer_ = std::move(observer); }
+  /// Called at every contact (TrueState::contacts), with its time and the robot's true position.
+  using ContactObserver = std::function<void(double, const Vec3&)>;
+  void set_contact_observer(ContactObserver observer) { contact_observer_ = std::move(observer); }
 
  private:
   struct Knot {  // the path is piecewise linear between knots
@@ -74,6 +87,8 @@ class SimulatedRobot final : public Drive, public RssiSource {
   void forget_before(double time_s);
 
   const radio::Channel* channel_;
+  const world::FloorPlan* floor_;
+  ContactObserver contact_observer_;
   radio::Receiver receiver_;
   PlatformSpec platform_;
   Rng motor_rng_, sensor_rng_;
@@ -82,6 +97,7 @@ class SimulatedRobot final : public Drive, public RssiSource {
   PacketObserver packet_observer_;
   double clock_s_ = 0.0;
   std::deque<Knot> path_;
+  bool in_contact_ = false;  // the last move was blocked
   std::vector<double> next_packet_s_;  // per node
   double polled_until_s_ = 0.0;
   MoveObserver observer_;

@@ -17,8 +17,18 @@
 // the ring when fewer than four sectors were heard; the highest sector, so that a wall's shadow
 // edge, low on one side only, does not pass). Below `min_prominence_db` the peak is rejected: the robot drives a straight leg
 // toward the least-visited direction and seeks again (a restart beyond the trap's basin).
+// Obstacles (seek, 2D): the robot senses only contact (a bumper: MoveResult). A move stopped by
+// contact slides on along the obstacle. When its heading points into what it touched it follows the
+// boundary, the gradient bug's way (McGuire et al., Science Robotics 2019): keeping the heading it
+// had as its preferred direction, it goes along the wall on the side that turns least from that
+// direction, pressing lightly into it and arcing around corners when contact is lost, until the
+// surface it touches no longer faces the preferred direction (the way is open: it seeks on from
+// there). Against endless circling it leaves the wall by a straight leg along the contact normal
+// after follow_limit_m of following, when it comes back to where it met the wall, or on a third
+// meeting at the same place (the second one follows the other side).
 #include <optional>
 #include <span>
+#include <vector>
 
 #include "rftaxis/core/rng.hpp"
 #include "rftaxis/optim/plane_fit.hpp"
@@ -54,6 +64,9 @@ struct ContinuousOptions {
   bool fit_peak = false;
   /// The fitted law's candidate core radii s [m] (the robot's near-field assumption, PeakFitOptions).
   std::vector<double> peak_core_radii_m = PeakFitOptions{}.core_radii_m;
+  double follow_limit_m = 20.0;      ///< boundary following longer than this: leave the wall
+  double follow_press_rad = 0.5;     ///< following: heading into the wall by this angle (keeps contact)
+  double follow_turn_radius_m = 0.3; ///< following, contact lost: arc toward the wall at this radius
   double max_path_m = 400.0;         ///< give up after this much path
   double time_budget_s = 0.0;        ///< 0 = none
   void validate() const;
@@ -65,6 +78,8 @@ struct ContinuousResult {
   double uncertainty_m = 0;  ///< RMS distance of the recent path from the estimate
   int passes = 0;            ///< k: times it passed the optimum (since the last restart)
   int rejected_peaks = 0;    ///< orbits the peak check rejected (each followed by an escape leg)
+  int contacts = 0;          ///< moves stopped by contact
+  int walls_followed = 0;    ///< boundary-following episodes
   double prominence_db = 0;  ///< of the reported peak (NaN when the check is off or had no ring)
   long packets_used = 0;
   double time_s = 0.0;

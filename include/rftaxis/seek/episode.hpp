@@ -68,6 +68,7 @@ struct EpisodeSummary {
   bool arrived = false;       ///< the robot declared it is there (continuous: arrival; SA: stopping rule)
   double uncertainty_m = 0;   ///< continuous: radius of the estimate
   int rejected_peaks = 0;     ///< continuous: peaks its check rejected
+  int contacts = 0;           ///< continuous, chemotaxis: moves its bumper stopped (as it counted them)
 };
 
 /// Hooks for traces and scoring; all optional.

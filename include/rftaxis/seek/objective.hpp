@@ -16,6 +16,7 @@
 #include "rftaxis/optim/sense.hpp"
 #include "rftaxis/radio/channel.hpp"
 #include "rftaxis/robot/interfaces.hpp"
+#include "rftaxis/world/floor_plan.hpp"
 
 namespace rftaxis::seek {
 
@@ -51,10 +52,11 @@ Vec3 large_scale_optimum(const Objective& objective, const radio::Channel& chann
 
 /// Where a perfect local taxis ends: steepest ascent (descent for bridge) of the large-scale field
 /// (no fading, no noise) from `start` in steps of `step_m` along the central-difference gradient,
-/// clamped to the bounds, until it stalls at a peak (no gain in 40 steps), the gradient vanishes
+/// met by the floor plan as the robot is (a step stopped by contact slides on along the obstacle;
+/// the bounds are obstacles), until it stalls at a peak (no gain in 40 steps), the gradient vanishes
 /// (a flat top), it comes within `stop_within_m` of `target`, or it travels `max_path_m`. A start
-/// from which this does not reach the optimum lies in the basin of a local peak (shadowing): no
-/// gradient method gets out of it without exploring. (Walls never trap: a robot crosses them.)
+/// from which this does not reach the optimum lies in the basin of a local peak (shadowing, or a
+/// wall the gradient presses it against): no gradient method gets out of it without exploring.
 /// The path it takes to get within `stop_within_m` of the target is the reach path of an ideal
 /// gradient follower: a reference for the reach ratio of any real one.
 struct Ascent {
@@ -63,8 +65,8 @@ struct Ascent {
   bool reached = false;     ///< it came within stop_within_m of the target
 };
 Ascent large_scale_ascent(const Objective& objective, const radio::Channel& channel, const Vec3& start,
-                            const Vec3& bounds_min, const Vec3& bounds_max, int dims, const Vec3& target,
-                            double stop_within_m, double step_m = 0.05, double max_path_m = 300.0);
+                          const world::FloorPlan& floor, const Vec3& target, double stop_within_m,
+                          double step_m = 0.05, double max_path_m = 300.0);
 
 // ---- implementation of the template ----
 template <class OffsetAt>

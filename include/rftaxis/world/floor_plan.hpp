@@ -57,6 +57,9 @@ class FloorPlan {
   double clearance_m(const Vec3& p, double reach_m) const;
   /// The disc at p touches no barrier and lies within the bounds (clearance >= radius).
   bool free(const Vec3& p) const { return clearance_m(p, radius_m_) >= radius_m_; }
+  /// Barriers the segment a-b properly crosses (passing from one side to the other; in 3D at a
+  /// height within the panel): a check on trajectories, independent of the disc.
+  int crossings(const Vec3& a, const Vec3& b) const;
 
   const std::vector<Barrier>& barriers() const { return barriers_; }
   bool has_barriers() const { return !barriers_.empty(); }
