@@ -1,12 +1,15 @@
 // rftaxis demo: the README's main job on the built-in default scenario (no files needed).
 // Writes into --out: the field heatmap, the fading line profile (the paper's Fig. 1), and one
 // taxis episode's trajectory over the field (trajectory.png, trajectory.csv), and the same world
-// with continuous taxis (trajectory_continuous.png).
+// with continuous taxis (trajectory_continuous.png); then continuous taxis in the Kolakowski flat, a
+// map_server floor plan (examples/flat.yaml: trajectory_flat.png).
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 
 #include "commands.hpp"
+#include "data_root.hpp"
+#include "rftaxis/core/error.hpp"
 #include "field_figures.hpp"
 #include "rftaxis/experiment/field_survey.hpp"
 #include "rftaxis/experiment/monte_carlo.hpp"
@@ -68,8 +71,23 @@ int run_demo(const DemoOptions& o) {
               << rc.path_length_m << " m of path, " << rc.time_s << " s -> "
               << (dir / "trajectory_continuous.png").string() << "\n";
   }
+  // A floor-plan map: the flat (found beside the binary or in the source tree).
+  std::string flat_picture;
+  try {
+    const auto root = find_data_root("examples/flat.yaml", "demo");
+    const experiment::Scenario f = experiment::load_scenario(root / "examples/flat.yaml");
+    experiment::Trace ft;
+    const auto rf = experiment::run_scenario_episode(f, f.seed, 0, &ft);
+    render_trajectory(f, f.seed, 0, ft, rf, dir / "trajectory_flat.png");
+    flat_picture = ", trajectory_flat.png";
+    std::cerr << "demo: the flat (map " << f.world.map_file << "), " << algorithm_label(f) << ": final error "
+              << rf.final_error_m << " m after " << rf.path_length_m << " m of path, " << rf.contacts
+              << " contacts -> " << (dir / "trajectory_flat.png").string() << "\n";
+  } catch (const ConfigError& e) {
+    std::cerr << "demo: skipping the flat: " << e.what() << "\n";
+  }
   std::cout << "demo done: pictures in " << dir.string()
-            << "/ (field_mean.png, fading_line.png, trajectory.png, trajectory_continuous.png)\n";
+            << "/ (field_mean.png, fading_line.png, trajectory.png, trajectory_continuous.png" << flat_picture << ")\n";
   return 0;
 }
 

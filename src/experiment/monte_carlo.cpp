@@ -97,6 +97,8 @@ seek::EpisodeOptions make_options(const Scenario& s, const radio::Channel& chann
   // The peak check tests for a node's sharp RSSI peak; bridge's optimum is a point on a ridge.
   o.continuous.min_prominence_db = s.objective.kind == ObjectiveSpec::Kind::kSeek ? c.min_prominence_db : 0.0;
   o.continuous.escape_m = c.escape_m;
+  o.continuous.prominence_radius_m = c.prominence_radius_m;
+  o.continuous.follow_limit_m = c.follow_limit_m;
   o.continuous.fit_peak = s.objective.kind == ObjectiveSpec::Kind::kSeek && c.fit_peak;
   o.continuous.peak_core_radii_m = c.peak_core_radii_m;  // the robot's assumption, not the world's
   o.continuous.decorrelation_m = channel.wavelength_m() / 2.0;

@@ -342,6 +342,10 @@ void read_taxis(const MapReader& top, Scenario& s) {
             "must list 1 to 16 radii");
     for (const double r : cs.peak_core_radii_m) c.check("peak_core_radii_m", r > 0.0 && r <= 10.0, "radii must be in (0, 10] m");
     c.check("escape_m", cs.escape_m > 0.0, "must be > 0 m");
+    cs.prominence_radius_m = c.number("prominence_radius_m", cs.prominence_radius_m);
+    c.check("prominence_radius_m", cs.prominence_radius_m > 0.0 && cs.prominence_radius_m <= 50.0, "must be in (0, 50] m");
+    cs.follow_limit_m = c.number("follow_limit_m", cs.follow_limit_m);
+    c.check("follow_limit_m", cs.follow_limit_m > 0.0, "must be > 0 m");
     c.finish();
   }
   t.finish();

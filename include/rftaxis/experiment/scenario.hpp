@@ -69,7 +69,9 @@ struct ContinuousSpec {
   double arrival_radius_m = 0.5;
   /// Peak check (seek only): a node's RSSI drops this much from its orbit to 2-4 m around it.
   double min_prominence_db = 6.0;
-  double escape_m = 8.0;  ///< straight leg after a rejected peak
+  double escape_m = 8.0;  ///< straight leg after a rejected peak (and after leaving a wall)
+  double prominence_radius_m = 4.0;  ///< R of the peak check's ring (seek::ContinuousOptions)
+  double follow_limit_m = 20.0;      ///< boundary following longer than this leaves the wall
   /// seek: the estimate is the log-distance fit around the accepted peak (false: the orbit's centroid)
   bool fit_peak = true;
   /// The peak fit's near-field core radii [m]: the robot's own assumption (seek::PeakFitOptions).
