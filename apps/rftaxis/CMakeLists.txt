@@ -13,3 +13,6 @@ install(DIRECTORY ${PROJECT_SOURCE_DIR}/bench/scenarios DESTINATION ${CMAKE_INST
         FILES_MATCHING PATTERN "*.yaml")
 install(FILES ${PROJECT_SOURCE_DIR}/tests/data/scenarios/multipath_room.yaml
         DESTINATION ${CMAKE_INSTALL_DATADIR}/rftaxis/tests/data/scenarios)
+# The shipped scenarios and floor-plan maps (the demo's flat), with their licence notes.
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/examples DESTINATION ${CMAKE_INSTALL_DATADIR}/rftaxis
+        FILES_MATCHING PATTERN "*.yaml" PATTERN "*.pgm" PATTERN "*.md")

@@ -214,6 +214,12 @@ void read_nodes(const MapReader& top, Scenario& s) {
       if (other.name == n.name) nr.fail("name", "duplicate node name '" + n.name + "'");
     n.position = nr.vector("position", s.world.dimensions);
     if (!s.world.contains(n.position)) nr.fail("position", "node is outside world.bounds");
+    if (s.world.map_grid) {
+      const auto& grid = *s.world.map_grid;
+      const auto cell = grid.geometry.cell_of(n.position.head<2>());
+      if (grid.geometry.contains(cell) && grid.at(cell) == world::Occupancy::kOccupied)
+        nr.fail("position", "node is inside an occupied cell of world.map (" + s.world.map_file + ")");
+    }
     n.tx_power_dbm = nr.number("tx_power_dbm", 20.0);
     nr.check("tx_power_dbm", n.tx_power_dbm >= -50.0 && n.tx_power_dbm <= 60.0, "must be in [-50, 60] dBm");
     nr.finish();
