@@ -6,6 +6,8 @@ world:
   dimensions: 2
   bounds: {min: [0, 0], max: [30, 20]}
   walls:
+    # Every wall blocks the robot (blocks_robot: true by default); the gaps are doors: x = 10 m
+    # at y 8-12 m, x = 20 m above y = 14 m, and the open ends of the glass and the east wall.
     - {from: [10, 0], to: [10, 8], loss_db: 5}     # plasterboard
     - {from: [10, 12], to: [10, 20], loss_db: 5}
     - {from: [20, 0], to: [20, 14], loss_db: 8}    # concrete
@@ -23,7 +25,7 @@ radio:
   packet_loss: 0.05
 nodes:
   - {name: target, position: [25, 15], tx_power_dbm: 20.0}
-robot: {platform: ground, start: [12, 5], speed_mps: 0.5, motor_noise: 0.02}
+robot: {platform: ground, start: [12, 5], speed_mps: 0.5, motor_noise: 0.02, radius_m: 0.2}
 taxis:
   algorithm: fdsa
   estimator: linear_fit

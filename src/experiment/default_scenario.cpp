@@ -9,7 +9,7 @@ seed: 1
 world:
   dimensions: 2
   bounds: {min: [0, 0], max: [30, 20]}
-  walls:
+  walls:   # every wall blocks the robot; the gaps are doors (x = 10 m at y 8-12 m, x = 20 m above y = 14 m)
     - {from: [10, 0], to: [10, 8], loss_db: 5}
     - {from: [10, 12], to: [10, 20], loss_db: 5}
     - {from: [20, 0], to: [20, 14], loss_db: 8}
@@ -28,7 +28,7 @@ radio:
 nodes:
   - {name: target, position: [25, 15], tx_power_dbm: 20.0}
   - {name: relay, position: [4, 16], tx_power_dbm: 20.0}
-robot: {platform: ground, start: [12, 5], speed_mps: 0.5, motor_noise: 0.02}
+robot: {platform: ground, start: [12, 5], speed_mps: 0.5, motor_noise: 0.02, radius_m: 0.2}
 taxis:
   algorithm: fdsa
   estimator: linear_fit
