@@ -6,6 +6,7 @@ rftaxis_test(optim_test
     sa_guards_test.cpp
     sa_rate_test.cpp
     chemotaxis_test.cpp
+    chemotaxis_bump_test.cpp
     spall_quartic_test.cpp
     plane_fit_test.cpp
   LIBS rftaxis::optim rftaxis::experiment)
