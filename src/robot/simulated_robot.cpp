@@ -56,9 +56,15 @@ MoveResult SimulatedRobot::move_by(const VecN& displacement_m) {
   append_knot();
   const bool onset = contact.blocked && !in_contact_;
   if (onset) ++truth_.contacts;
-  // Still touching after a move that slid along the obstacle: the same contact goes on.
-  const double touch = floor_->radius_m() + 1e-3;
-  in_contact_ = contact.blocked || floor_->clearance_m(truth_.position, touch) < touch;
+  // A contact goes on until the robot is clear of every obstacle by more than kContactRelease_m
+  // (beyond its radius): the motor noise of a slide lifts it off a wall by millimetres, which does
+  // not end the contact; approaching a wall without touching it does not start one.
+  const double release = floor_->radius_m() + kContactRelease_m;
+  if (contact.blocked) {
+    in_contact_ = true;
+  } else if (in_contact_ && floor_->clearance_m(truth_.position, release) > release) {
+    in_contact_ = false;
+  }
   if (contact.blocked) {
     ++truth_.blocked_moves;
     result.blocked = true;

@@ -150,5 +150,35 @@ TEST(SimulatedRobot, HoverJitterTurnsFadingIntoNoise) {
   EXPECT_GT(spread(0.3), 3.0);
 }
 
+// TrueState::contacts counts contact onsets: a robot sliding along a wall under motor noise, with
+// a bumper-guided press-and-slide as continuous taxis drives (each 5 cm step aimed 0.5 rad into the
+// wall, the rest of a blocked step slid along it), makes one contact however long it slides, though
+// the noise of each slide (0.02 m/sqrt(m) over 4.4 cm: sd 4.2 mm) lifts it off the wall by millimetres
+// half the time. Leaving the wall by a metre and coming back in small steps is a second contact.
+TEST(SimulatedRobot, SlidingAlongAWallUnderMotorNoiseIsOneContact) {
+  const auto ch = radio::Channel::realize(one_node(), 1);
+  const world::FloorPlan floor({{Vec2(10, 0), Vec2(10, 20)}}, Vec3(0, 0, 0), Vec3(20, 20, 0), 2, 0.2);
+  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+    SimulatedRobot r(ch, radio::MeasurementSpec{}, ground(0.02), floor, Vec3(9.0, 2, 0), seed, 2);
+    auto step = [&](const Vec2& d) {
+      const MoveResult m = r.move_by(d);
+      if (!m.blocked) return;
+      VecN rest = d - m.displacement_m;
+      rest -= rest.dot(m.contact_normal) * m.contact_normal;
+      if (rest.norm() > 1e-6) r.move_by(rest);
+    };
+    while (r.truth().contacts == 0) step(Vec2(0.05, 0.0));  // approach in small steps
+    EXPECT_GT(r.truth().position.x(), 9.5);
+    const Vec2 press = 0.05 * Vec2(std::sin(0.5), std::cos(0.5));
+    for (int i = 0; i < 200; ++i) step(press);  // 10 m of pressing and sliding
+    EXPECT_GT(r.truth().position.y(), 2.0 + 4.0) << "seed " << seed << ": it did not slide along the wall";
+    EXPECT_EQ(r.truth().contacts, 1) << "seed " << seed;
+    r.move_by(Vec2(-1.0, 0.0));
+    for (int i = 0; i < 40; ++i) step(Vec2(0.05, 0.0));
+    EXPECT_EQ(r.truth().contacts, 2) << "seed " << seed;
+    EXPECT_GT(r.truth().blocked_moves, 100);
+  }
+}
+
 }  // namespace
 }  // namespace rftaxis::robot

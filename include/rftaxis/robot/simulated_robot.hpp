@@ -36,13 +36,18 @@ struct PlatformSpec {
 };
 
 /// Per-episode counters the simulator knows and the robot does not.
+/// How far clear of every obstacle (beyond its radius) a robot must get to end a contact [m]: ten
+/// times the motor noise of a 5 cm control step at 0.02 m/sqrt(m) (4.5 mm), well under a probe leg.
+inline constexpr double kContactRelease_m = 0.05;
+
 struct TrueState {
   Vec3 position = Vec3::Zero();
   double path_length_m = 0.0;  ///< true distance moved
   long packets_sent = 0, packets_received = 0;
-  /// Times the robot came into contact with an obstacle: a blocked move after a move that ended
-  /// clear of every obstacle (more than 1 mm beyond its radius); a robot pressing or sliding along
-  /// a wall for many moves makes one contact.
+  /// Times the robot came into contact with an obstacle: a blocked move while not already in
+  /// contact. A contact lasts until the robot is more than kContactRelease_m clear of every
+  /// obstacle (beyond its radius), so a robot pressing or sliding along a wall for many moves makes
+  /// one contact, though the motor noise of each slide lifts it off by millimetres.
   long contacts = 0;
   long blocked_moves = 0;      ///< moves stopped by an obstacle
 };
@@ -97,7 +102,7 @@ class SimulatedRobot final : public Drive, public RssiSource {
   PacketObserver packet_observer_;
   double clock_s_ = 0.0;
   std::deque<Knot> path_;
-  bool in_contact_ = false;  // the last move was blocked
+  bool in_contact_ = false;  // in a contact (TrueState::contacts): blocked since last clear by kContactRelease_m
   std::vector<double> next_packet_s_;  // per node
   double polled_until_s_ = 0.0;
   MoveObserver observer_;
