@@ -195,7 +195,16 @@ EpisodeResult run_scenario_episode(const Scenario& s, std::uint64_t master_seed,
   Rng perturbation(derive_seed(seed, Stream::kPerturbation));
   // Goto-style algorithms navigate on the floor plan (a base with move_base); the others drive
   // with what the base senses itself.
-  robot::NavigatingDrive navigation(robot, floor.planner, {to_vec3(from_vec3(s.robot.start, s.world.dimensions))});
+  robot::NavigationOptions navigation_options;
+  navigation_options.map_from_odometry = to_vec3(from_vec3(s.robot.start, s.world.dimensions));
+  if (s.world.dimensions == 3) {
+    // Floor and ceiling inflated as the costmap inflates the side walls (a low hall: its middle).
+    const double inflation = s.robot.radius_m + kNavigationMargin_m;
+    const double lo = s.world.bounds_min.z() + inflation, hi = s.world.bounds_max.z() - inflation;
+    navigation_options.z_min_m = lo <= hi ? lo : 0.5 * (lo + hi);
+    navigation_options.z_max_m = lo <= hi ? hi : 0.5 * (lo + hi);
+  }
+  robot::NavigatingDrive navigation(robot, floor.planner, navigation_options);
   robot::Drive& drive = navigates(s) ? static_cast<robot::Drive&>(navigation) : robot;
   const seek::EpisodeSummary summary = seek::run_episode(objective, options, drive, robot, perturbation, observer);
   const Vec3 final_position = robot.truth().position;

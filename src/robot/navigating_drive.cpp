@@ -1,5 +1,6 @@
 #include "rftaxis/robot/navigating_drive.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "rftaxis/core/error.hpp"
@@ -10,6 +11,7 @@ NavigatingDrive::NavigatingDrive(Drive& base, const world::GridPlanner& planner,
     : base_(base), planner_(planner), options_(options) {
   if (options_.max_replans < 0) throw Error("NavigationOptions::max_replans: must be >= 0");
   if (!options_.map_from_odometry.allFinite()) throw Error("NavigationOptions::map_from_odometry: not finite");
+  if (!(options_.z_min_m <= options_.z_max_m)) throw Error("NavigationOptions: z_min_m must be <= z_max_m");
 }
 
 MoveResult NavigatingDrive::move_by(const VecN& displacement_m) {
@@ -28,9 +30,9 @@ MoveResult NavigatingDrive::move_by(const VecN& displacement_m) {
     out.blocked = true;
     return out;
   }
-  const bool projected = (*goal - wanted.head<2>()).norm() > 1e-9;
+  const double z_goal = p == 3 ? std::clamp(wanted.z(), options_.z_min_m, options_.z_max_m) : wanted.z();
+  const bool projected = (*goal - wanted.head<2>()).norm() > 1e-9 || z_goal != wanted.z();
   if (projected) ++stats_.projected;
-  const double z_goal = wanted.z();
   bool arrived = false;
   for (int attempt = 0; attempt <= options_.max_replans && !arrived; ++attempt) {
     const Vec3 here = map_position();
@@ -53,6 +55,11 @@ MoveResult NavigatingDrive::move_by(const VecN& displacement_m) {
       if (m.blocked) {
         stopped = true;
         out.contact_normal = m.contact_normal;
+        // Slide on by the rest of the leg along what it touched (bumper-guided), then re-plan from
+        // there: re-planning from the contact itself, with the same drift, meets the same wall again.
+        VecN rest = leg - m.displacement_m;
+        rest -= rest.dot(m.contact_normal) * m.contact_normal;
+        if (rest.norm() > 1e-6) base_.move_by(rest);
       }
     }
     if (!stopped) {

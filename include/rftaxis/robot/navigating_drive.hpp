@@ -5,12 +5,18 @@
 // base Drive, re-planning from where it stands when a leg is stopped by contact.
 //
 // Where it believes it is: map position = map_from_odometry + odometry, the start pose given to it
-// (as to amcl) plus dead reckoning. The costmap's inflation margin absorbs the drift; a contact
-// re-plans. The goal rule: a goal the robot cannot reach (inside an obstacle or its inflation, or
+// (as to amcl) plus dead reckoning. The costmap's inflation margin absorbs the drift; a leg stopped
+// by contact slides on by the rest of the leg along the obstacle's tangent (a bumper-guided base),
+// then the drive re-plans from there. (Re-planning at the contact itself does not help: the belief
+// is as far off as before, and the new plan's first leg meets the same wall.) The goal rule: a goal the robot cannot reach (inside an obstacle or its inflation, or
 // cut off) is projected to the nearest free cell reachable from where it is
 // (GridPlanner::nearest_reachable); the move then reports blocked, with what it achieved.
 // In 3D the plan is in x-y (every barrier treated as full height) and z follows linearly along
-// the path's length.
+// the path's length; a goal height outside [z_min_m, z_max_m] (the heights the costmap allows: the
+// floor and ceiling inflated as the side walls are) is projected into it, as a goal outside the
+// costmap's free cells is, and the move reports blocked.
+#include <limits>
+
 #include "rftaxis/core/vec.hpp"
 #include "rftaxis/robot/interfaces.hpp"
 #include "rftaxis/world/grid_planner.hpp"
@@ -21,6 +27,9 @@ struct NavigationOptions {
   /// Map position of odometry zero: the robot's start pose on the map.
   Vec3 map_from_odometry = Vec3::Zero();
   int max_replans = 4;  ///< per move: contacts after which it gives up on the goal (>= 0)
+  /// 3D: the heights the robot's centre may be sent to (z_min_m <= z_max_m); ignored in 2D.
+  double z_min_m = -std::numeric_limits<double>::infinity();
+  double z_max_m = std::numeric_limits<double>::infinity();
 };
 
 /// Counters since construction.
