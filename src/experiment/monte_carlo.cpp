@@ -40,7 +40,9 @@ std::shared_ptr<const Floor> make_floor(const Scenario& s) {
                         s.objective.nodes.end();
     if (!sought) continue;
     if (!floor->planner.geodesic_to_disc_m(start, node.position.head<2>(), s.success_radius_m))
-      throw ConfigError(s.source, 0, "nodes[" + std::to_string(i) + "].position",
+      throw ConfigError(i < s.node_position_at.size() ? s.node_position_at[i].first : s.source,
+                        i < s.node_position_at.size() ? s.node_position_at[i].second : 0,
+                        "nodes[" + std::to_string(i) + "].position",
                         "no free path for the robot (radius_m " + round_trip(s.robot.radius_m) + ") from robot.start (" +
                             round_trip(start.x()) + ", " + round_trip(start.y()) + ") to within success_radius_m of node '" +
                             node.name + "' at (" + round_trip(node.position.x()) + ", " +

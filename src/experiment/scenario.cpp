@@ -71,6 +71,8 @@ void read_map(const MapReader& w, Scenario& s) {
   try {
     grid = io::read_map_file(file);
   } catch (const ConfigError& e) {
+    // The map file itself cannot be opened: that is the scenario's line naming it.
+    if (e.key() == "<file>" && e.file() == file.string()) w.fail("map", "cannot open map file '" + file.string() + "'");
     // The map's own file and key, and which scenario key named it.
     throw ConfigError(e.file(), e.line(), e.key(), e.reason() + " (the map of " + w.key_path("map") + " in " + s.source + ")");
   }
@@ -218,6 +220,7 @@ void read_nodes(const MapReader& top, Scenario& s) {
     nr.check("tx_power_dbm", n.tx_power_dbm >= -50.0 && n.tx_power_dbm <= 60.0, "must be in [-50, 60] dBm");
     nr.finish();
     s.channel.nodes.push_back(n);
+    s.node_position_at.push_back(nr.location("position"));
   }
 }
 

@@ -23,6 +23,12 @@ void MapReader::fail_at(const YAML::Node& node, const std::string& kp, const std
   throw ConfigError(file, line, kp, reason);
 }
 
+std::pair<std::string, int> MapReader::location(const std::string& key) const {
+  const YAML::Node n = has(key) ? raw(key) : node_;
+  const std::string file = file_for(key_path(key));
+  return {file, (file == source_->file && n && n.Mark().line >= 0) ? n.Mark().line + 1 : 0};
+}
+
 void MapReader::fail(const std::string& key, const std::string& reason) const {
   const YAML::Node n = has(key) ? raw(key) : node_;
   fail_at(n, key_path(key), reason);

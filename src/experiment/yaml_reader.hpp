@@ -8,6 +8,7 @@
 #include <map>
 #include <set>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "rftaxis/core/error.hpp"
@@ -30,6 +31,9 @@ class MapReader {
   std::string key_path(const std::string& key) const;
 
   [[noreturn]] void fail(const std::string& key, const std::string& reason) const;
+  /// Where `key` was given, as fail() would name it: the file (with the --set that replaced it)
+  /// and the 1-based line (0 when not from the file).
+  std::pair<std::string, int> location(const std::string& key) const;
   [[noreturn]] void fail_at(const YAML::Node& node, const std::string& key_path, const std::string& reason) const;
 
   double number(const std::string& key, double fallback) const;

@@ -42,6 +42,33 @@ expect_in bad_set_msg "$work/bad_set.err" "radio.path_loss.exponent: must be > 0
 check missing_file 2 "$bin" field --scenario "$work/nope.yaml"
 check bad_points 2 "$bin" field --points "$work/bad.yaml" --out "$work/bad"
 nonempty() { if [[ -s "$2" ]]; then passes=$((passes + 1)); else echo "FAIL $1: $2 missing or empty"; failures=$((failures + 1)); fi; }
+# Bad input, walls that block the robot (issue 12): exit 2 with file, line, key and reason.
+# The robot's start within radius_m of a blocking wall.
+printf 'seed: 1\nworld:\n  dimensions: 2\n  bounds: {min: [0, 0], max: [10, 10]}\n  walls:\n    - {from: [5, 0], to: [5, 8], loss_db: 3}\nnodes: [{name: a, position: [8, 5]}]\nrobot: {start: [5.1, 5], radius_m: 0.2}\n' >"$work/start_in_wall.yaml"
+check start_in_wall 2 "$bin" simulate --runs 1 --quiet --scenario "$work/start_in_wall.yaml"
+expect_in start_in_wall_msg "$work/start_in_wall.err" "start_in_wall.yaml:8: robot.start: the robot (radius_m 0.2) at its start overlaps an obstacle"
+# A seek node sealed in by blocking walls: no free path, said so, at the node's line and with where.
+printf 'seed: 1\nworld:\n  dimensions: 2\n  bounds: {min: [0, 0], max: [10, 10]}\n  walls:\n    - {from: [6, 6], to: [9, 6], loss_db: 3}\n    - {from: [9, 6], to: [9, 9], loss_db: 3}\n    - {from: [9, 9], to: [6, 9], loss_db: 3}\n    - {from: [6, 9], to: [6, 6], loss_db: 3}\nnodes:\n  - {name: a, position: [7.5, 7.5]}\nrobot: {start: [2, 2]}\n' >"$work/sealed.yaml"
+check sealed_node 2 "$bin" simulate --runs 1 --quiet --scenario "$work/sealed.yaml"
+expect_in sealed_node_msg "$work/sealed_node.err" "sealed.yaml:11: nodes\[0\].position: no free path for the robot (radius_m 0.2) from robot.start (2, 2) to within success_radius_m of node 'a' at (7.5, 7.5)"
+# world.map naming a file that does not exist.
+printf 'seed: 1\nworld:\n  dimensions: 2\n  bounds: {min: [0, 0], max: [2, 2]}\n  map: no_such_map.yaml\nnodes: [{name: a, position: [1.5, 1.5]}]\nrobot: {start: [0.5, 0.5]}\n' >"$work/map_missing.yaml"
+check map_missing 2 "$bin" simulate --runs 1 --quiet --scenario "$work/map_missing.yaml"
+expect_in map_missing_msg "$work/map_missing.err" "map_missing.yaml:5: world.map: cannot open map file '.*no_such_map.yaml'"
+# Map YAMLs with resolution <= 0 and with free_thresh >= occupied_thresh: the map's own file and line.
+{ printf 'P5\n4 4\n255\n'; head -c 16 /dev/zero | tr '\0' '\376'; } >"$work/free4.pgm"
+printf 'image: free4.pgm\nresolution: 0\norigin: [0, 0, 0]\n' >"$work/map_res0.yaml"
+printf 'image: free4.pgm\nresolution: 0.5\norigin: [0, 0, 0]\noccupied_thresh: 0.65\nfree_thresh: 0.7\n' >"$work/map_thresh.yaml"
+sed 's/no_such_map.yaml/map_res0.yaml/' "$work/map_missing.yaml" >"$work/uses_res0.yaml"
+sed 's/no_such_map.yaml/map_thresh.yaml/' "$work/map_missing.yaml" >"$work/uses_thresh.yaml"
+check map_res0 2 "$bin" simulate --runs 1 --quiet --scenario "$work/uses_res0.yaml"
+expect_in map_res0_msg "$work/map_res0.err" "map_res0.yaml:2: resolution: must be > 0, got 0 (the map of world.map in .*uses_res0.yaml)"
+check map_thresh 2 "$bin" simulate --runs 1 --quiet --scenario "$work/uses_thresh.yaml"
+expect_in map_thresh_msg "$work/map_thresh.err" "map_thresh.yaml:5: free_thresh: free_thresh (0.7) must be < occupied_thresh (0.65)"
+# The same map with a valid YAML runs (the cases above fail for their reason only).
+printf 'image: free4.pgm\nresolution: 0.5\norigin: [0, 0, 0]\n' >"$work/map_ok.yaml"
+sed 's/no_such_map.yaml/map_ok.yaml/' "$work/map_missing.yaml" >"$work/uses_ok.yaml"
+check map_ok 0 "$bin" simulate --runs 1 --quiet --scenario "$work/uses_ok.yaml" --set taxis.iterations=2
 
 # simulate: a few episodes of the built-in scenario; JSON keys, the per-episode CSV, a trajectory.
 check simulate_json 0 "$bin" simulate --runs 3 --json --quiet

@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "rftaxis/core/error.hpp"
+#include "rftaxis/experiment/monte_carlo.hpp"
 #include "rftaxis/experiment/scenario.hpp"
 
 namespace rftaxis::experiment {
@@ -115,6 +116,50 @@ TEST(Scenario, DefaultAndShippedExamplesLoad) {
 
 TEST(Scenario, MissingFileIsAConfigError) {
   EXPECT_THROW(load_scenario("/nonexistent/scenario.yaml"), ConfigError);
+}
+
+// Issue 12, bad input: errors found after parsing still name the file and line. A node sealed in
+// by blocking walls: make_floor says "no free path" at the node's line; a --set position names the
+// override instead of a line. A world.map that cannot be opened is the scenario's world.map line.
+TEST(Scenario, NoFreePathNamesTheNodesLine) {
+  const std::string yaml = std::string(kMinimal).replace(
+      std::string(kMinimal).find("radio:"), 0,
+      "  walls:\n"
+      "    - {from: [6, 6], to: [9, 6], loss_db: 3}\n"
+      "    - {from: [9, 6], to: [9, 9], loss_db: 3}\n"
+      "    - {from: [9, 9], to: [6, 9], loss_db: 3}\n"
+      "    - {from: [6, 9], to: [6, 6], loss_db: 3}\n");
+  const Scenario s = parse_scenario(yaml, "sealed.yaml", {{"nodes.0.position", "[7.5, 7.5]"}, {"robot.start", "[2, 2]"}});
+  try {
+    make_floor(s);
+    ADD_FAILURE() << "no ConfigError for a sealed node";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.file(), "sealed.yaml (--set nodes.0.position=[7.5, 7.5])");
+    EXPECT_EQ(e.key(), "nodes[0].position");
+    EXPECT_NE(e.reason().find("no free path"), std::string::npos) << e.reason();
+    EXPECT_NE(e.reason().find("(7.5, 7.5)"), std::string::npos) << e.reason();
+  }
+  std::string in_file = yaml;
+  in_file.replace(in_file.find("position: [5, 5]"), 16, "position: [7.5, 7.5]");
+  const Scenario f = parse_scenario(in_file, "sealed.yaml", {{"robot.start", "[2, 2]"}});
+  try {
+    make_floor(f);
+    ADD_FAILURE() << "no ConfigError for a sealed node";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.file(), "sealed.yaml");
+    EXPECT_EQ(e.line(), 16);  // the node's line, after the four walls
+    EXPECT_EQ(e.key(), "nodes[0].position");
+  }
+}
+
+TEST(Scenario, AMissingMapFileIsTheScenariosWorldMapLine) {
+  const std::string yaml = std::string(kMinimal).replace(std::string(kMinimal).find("radio:"), 0,
+                                                         "  map: /nonexistent/rftaxis/map.yaml\n");
+  const auto e = expect_error(yaml);
+  EXPECT_EQ(e.file(), "test.yaml");
+  EXPECT_EQ(e.line(), 5);
+  EXPECT_EQ(e.key(), "world.map");
+  EXPECT_NE(e.reason().find("cannot open map file"), std::string::npos) << e.reason();
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "rftaxis/core/vec.hpp"
@@ -114,6 +115,9 @@ struct Scenario {
   TaxisSpec taxis;
   ObjectiveSpec objective;
   double success_radius_m = 1.0;
+  /// Where each node's position was given (file, 1-based line; 0 when not from the file), for
+  /// errors found after parsing (make_floor: no free path to it).
+  std::vector<std::pair<std::string, int>> node_position_at;
 };
 
 /// One `--set key.path=value` override; value is YAML (`[1, 2]`, `3.5`, `spsa`).
