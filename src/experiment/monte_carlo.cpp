@@ -40,7 +40,9 @@ std::shared_ptr<const Floor> make_floor(const Scenario& s) {
                         s.objective.nodes.end();
     if (!sought) continue;
     if (!floor->planner.geodesic_to_disc_m(start, node.position.head<2>(), s.success_radius_m))
-      throw ConfigError(s.source, 0, "nodes[" + std::to_string(i) + "].position",
+      throw ConfigError(i < s.node_position_at.size() ? s.node_position_at[i].first : s.source,
+                        i < s.node_position_at.size() ? s.node_position_at[i].second : 0,
+                        "nodes[" + std::to_string(i) + "].position",
                         "no free path for the robot (radius_m " + round_trip(s.robot.radius_m) + ") from robot.start (" +
                             round_trip(start.x()) + ", " + round_trip(start.y()) + ") to within success_radius_m of node '" +
                             node.name + "' at (" + round_trip(node.position.x()) + ", " +
@@ -197,7 +199,16 @@ EpisodeResult run_scenario_episode(const Scenario& s, std::uint64_t master_seed,
   Rng perturbation(derive_seed(seed, Stream::kPerturbation));
   // Goto-style algorithms navigate on the floor plan (a base with move_base); the others drive
   // with what the base senses itself.
-  robot::NavigatingDrive navigation(robot, floor.planner, {to_vec3(from_vec3(s.robot.start, s.world.dimensions))});
+  robot::NavigationOptions navigation_options;
+  navigation_options.map_from_odometry = to_vec3(from_vec3(s.robot.start, s.world.dimensions));
+  if (s.world.dimensions == 3) {
+    // Floor and ceiling inflated as the costmap inflates the side walls (a low hall: its middle).
+    const double inflation = s.robot.radius_m + kNavigationMargin_m;
+    const double lo = s.world.bounds_min.z() + inflation, hi = s.world.bounds_max.z() - inflation;
+    navigation_options.z_min_m = lo <= hi ? lo : 0.5 * (lo + hi);
+    navigation_options.z_max_m = lo <= hi ? hi : 0.5 * (lo + hi);
+  }
+  robot::NavigatingDrive navigation(robot, floor.planner, navigation_options);
   robot::Drive& drive = navigates(s) ? static_cast<robot::Drive&>(navigation) : robot;
   const seek::EpisodeSummary summary = seek::run_episode(objective, options, drive, robot, perturbation, observer);
   const Vec3 final_position = robot.truth().position;
