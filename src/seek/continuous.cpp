@@ -191,7 +191,6 @@ class ContinuousTaxis {
   // Obstacles.
   void meet_obstacle(const VecN& normal);
   bool follow_done();
-  bool downhill_along_wall() const;
   void leave_wall();
   void unstick();
   void hear();
@@ -491,38 +490,9 @@ void ContinuousTaxis::drive_follow() {
 // leaves the wall when it has followed too long or come back around to where it met it.
 bool ContinuousTaxis::follow_done() {
   if (preferred_.dot(wall_normal_) > 0.0) return true;
-  if (downhill_along_wall()) {  // the best point along this wall is behind: seek on from the wall
-    preferred_ = wall_normal_;
-    return true;
-  }
   const bool circled = left_hit_ && (drive_.odometry() - hit_point_).norm() < 0.5;
   if (circled || path_ - follow_from_path_ > o_.follow_limit_m) leave_wall();
   return false;
-}
-
-// The signal along the wall (the one slope a path along it determines): the least-squares slope of
-// the values heard over the last window of the following against path length, significantly
-// downhill (beyond 2 standard errors, inflated for the fading's correlation over lambda/2 as in
-// count_passes) once at least 2 m have been followed.
-bool ContinuousTaxis::downhill_along_wall() const {
-  const double followed = path_ - follow_from_path_;
-  if (followed < 2.0) return false;
-  const double from = std::max(follow_from_path_, path_ - window_m_);
-  double n = 0, sx = 0, sy = 0, sxx = 0, sxy = 0, syy = 0;
-  for (const auto& w : window_) {
-    if (w.path_m < from) continue;
-    const double x = w.path_m - from, y = ascend_ * w.sample.value;
-    n += 1, sx += x, sy += y, sxx += x * x, sxy += x * y, syy += y * y;
-  }
-  if (n < o_.min_packets) return false;
-  const double vx = sxx - sx * sx / n;
-  if (!(vx > 0.0)) return false;
-  const double slope = (sxy - sx * sy / n) / vx;
-  const double rss = std::max(0.0, (syy - sy * sy / n) - slope * slope * vx);
-  const double span = path_ - from;
-  const double inflation = std::sqrt(std::max(1.0, n / std::max(1.0, span / o_.decorrelation_m)));
-  const double se = inflation * std::sqrt(rss / std::max(1.0, n - 2.0) / vx);
-  return slope < -2.0 * se;
 }
 
 // A straight leg away from the wall along its normal (then seek anew).
