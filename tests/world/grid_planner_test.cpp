@@ -57,10 +57,8 @@ struct TestGrid {
 // square shrunk by 1e-7 cells on each side: touching a blocked cell's edge or corner (which the
 // planner itself refuses, being conservative) is not passing through it, and the shrink keeps the
 // check clear of rounding at exact contact.
-bool segment_enters_cell(const GridGeometry& geo, const Vec2& p, const Vec2& q, int cx, int cy) {
-  const double e = 1e-7 * geo.resolution_m;
-  const Vec2 lo = geo.origin_m + geo.resolution_m * Vec2(cx, cy) + Vec2(e, e);
-  const Vec2 hi = geo.origin_m + geo.resolution_m * Vec2(cx + 1, cy + 1) - Vec2(e, e);
+// Segment p-q meets the closed box [lo, hi] (Liang-Barsky).
+bool segment_meets_box(const Vec2& p, const Vec2& q, const Vec2& lo, const Vec2& hi) {
   double t0 = 0, t1 = 1;
   const Vec2 d = q - p;
   for (int axis = 0; axis < 2; ++axis) {
@@ -75,6 +73,13 @@ bool segment_enters_cell(const GridGeometry& geo, const Vec2& p, const Vec2& q, 
     if (t0 > t1) return false;
   }
   return true;
+}
+
+bool segment_enters_cell(const GridGeometry& geo, const Vec2& p, const Vec2& q, int cx, int cy) {
+  const double e = 1e-7 * geo.resolution_m;
+  const Vec2 lo = geo.origin_m + geo.resolution_m * Vec2(cx, cy) + Vec2(e, e);
+  const Vec2 hi = geo.origin_m + geo.resolution_m * Vec2(cx + 1, cy + 1) - Vec2(e, e);
+  return segment_meets_box(p, q, lo, hi);
 }
 
 bool segment_hits_blocked(const TestGrid& g, const Vec2& p, const Vec2& q) {
@@ -424,22 +429,7 @@ TEST(GridPlanner, StraightIffTheClosedSupercoverIsFree) {
   // force over all cells, closed Liang-Barsky), but for grid moves; end points at centres (whose
   // segments can pass exactly through lattice points), on grid lines and at random; r = 0.5 m and
   // origin (-2, 1) so that cell coordinates are exact.
-  const auto meets_closed = [](const Vec2& p, const Vec2& q, const Vec2& lo, const Vec2& hi) {
-    double t0 = 0, t1 = 1;
-    const Vec2 d = q - p;
-    for (int axis = 0; axis < 2; ++axis) {
-      if (d[axis] == 0) {
-        if (p[axis] < lo[axis] || p[axis] > hi[axis]) return false;
-        continue;
-      }
-      double ta = (lo[axis] - p[axis]) / d[axis], tb = (hi[axis] - p[axis]) / d[axis];
-      if (ta > tb) std::swap(ta, tb);
-      t0 = std::max(t0, ta);
-      t1 = std::min(t1, tb);
-      if (t0 > t1) return false;
-    }
-    return true;
-  };
+  const auto meets_closed = segment_meets_box;
   int straight = 0, bent = 0;
   for (std::uint64_t seed = 1; seed <= 60; ++seed) {
     std::mt19937_64 rng(9000 + seed);
