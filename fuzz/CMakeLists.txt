@@ -24,3 +24,13 @@ target_compile_options(map_fuzz PRIVATE -g -O1 -fno-omit-frame-pointer
   -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined)
 target_link_options(map_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)
 rftaxis_warnings(map_fuzz)
+
+# survey_fuzz: tidy survey CSV and node-position CSV through io::parse_survey_csv and
+# io::parse_node_positions_csv (the reader and the error type compiled in).
+add_executable(survey_fuzz survey_fuzz.cpp ${_io}/survey_csv.cpp ${PROJECT_SOURCE_DIR}/src/core/error.cpp)
+target_include_directories(survey_fuzz PRIVATE ${PROJECT_SOURCE_DIR}/include)
+target_link_libraries(survey_fuzz PRIVATE Eigen3::Eigen)
+target_compile_options(survey_fuzz PRIVATE -g -O1 -fno-omit-frame-pointer
+  -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined)
+target_link_options(survey_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)
+rftaxis_warnings(survey_fuzz)

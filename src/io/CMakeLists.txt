@@ -1,5 +1,5 @@
 # module io: captures (pcap/pcapng via libpcap) -> radiotap + 802.11 -> RssiFrame; UDP beacon.
-# Floor-plan maps (ROS map_server YAML + PGM/PNG) -> world::OccupancyGrid.
+# Floor-plan maps (ROS map_server YAML + PGM/PNG) -> world::OccupancyGrid. Measured surveys (tidy CSV).
 # Depends on core and world. libpcap, libpng and yaml-cpp stay private: no public header includes them.
 rftaxis_module(io
   SOURCES
@@ -15,5 +15,6 @@ rftaxis_module(io
     map_image.cpp
     map_pgm.cpp
     map_png.cpp
+    survey_csv.cpp
   DEPS core world
   PRIVATE_LIBS PkgConfig::PCAP PkgConfig::PNG yaml-cpp)

@@ -11,6 +11,7 @@ rftaxis_test(io_test
     rssi_output_test.cpp
     map_file_test.cpp
     map_image_test.cpp
+    survey_csv_test.cpp
   LIBS rftaxis::io PkgConfig::PCAP PkgConfig::PNG)
 # The shipped flat map is what scripts/make_flat_map.py makes of the shared layout, byte for byte.
 find_package(Python3 COMPONENTS Interpreter)
