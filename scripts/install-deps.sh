@@ -3,7 +3,8 @@
 # Usage: scripts/install-deps.sh [--with-fuzz]   (--with-fuzz adds clang + its sanitizer/fuzzer runtime)
 set -euo pipefail
 packages=(build-essential cmake pkg-config libeigen3-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
-          libgtest-dev libgmock-dev libbenchmark-dev gnuplot-nox libpcap-dev libpng-dev)
+          libgtest-dev libgmock-dev libbenchmark-dev gnuplot-nox libpcap-dev libpng-dev
+          libnanoflann-dev)
 if [[ "${1:-}" == "--with-fuzz" ]]; then packages+=(clang libclang-rt-14-dev); fi
 missing=()
 for p in "${packages[@]}"; do
