@@ -1,0 +1,1 @@
+rftaxis_test(calibrate_test SOURCES fits_test.cpp coverage_test.cpp LIBS rftaxis::calibrate rftaxis::experiment)
