@@ -24,7 +24,11 @@ std::string quoted(const std::string& s) {
 }
 
 void write_series_block(std::ofstream& out, const Series& s) {
-  for (std::size_t i = 0; i < s.x.size() && i < s.y.size(); ++i) out << s.x[i] << ' ' << s.y[i] << '\n';
+  for (std::size_t i = 0; i < s.x.size() && i < s.y.size(); ++i) {
+    out << s.x[i] << ' ' << s.y[i];
+    if (i < s.z.size()) out << ' ' << s.z[i];
+    out << '\n';
+  }
   out << "\n\n";  // gnuplot data block separator (index)
 }
 
@@ -79,11 +83,13 @@ void render(const XYPlot& plot, const std::filesystem::path& image) {
     << "set output " << quoted(image.string()) << "\n"
     << "set title " << quoted(plot.title) << " noenhanced\n"
     << "set xlabel " << quoted(plot.xlabel) << "\nset ylabel " << quoted(plot.ylabel) << "\n"
-    << "set grid\nset key outside right top box opaque\n"
-    << "plot ";
+    << "set grid\nset key outside right top box opaque\n";
+  for (const std::string& line : plot.settings) g << line << "\n";
+  g << "plot ";
   for (std::size_t i = 0; i < plot.series.size(); ++i) {
     const Series& s = plot.series[i];
-    g << (i ? ", \\\n     " : "") << quoted(dat.string()) << " index " << i << " using 1:2 with " << s.style << ' '
+    g << (i ? ", \\\n     " : "") << quoted(dat.string()) << " index " << i << (s.z.empty() ? " using 1:2" : " using 1:2:3")
+      << " with " << s.style << ' '
       << s.spec << ' ' << (s.title.empty() ? "notitle" : "title " + quoted(s.title) + " noenhanced");
   }
   g << "\n";

@@ -16,12 +16,18 @@ struct Series {
   std::vector<double> x, y;
   std::string style = "lines";  ///< gnuplot style: lines, points, linespoints, ...
   std::string spec;             ///< Extra gnuplot spec, e.g. "lw 2 lc rgb '#d62728'".
+  /// Optional third column (same length as x): plotted `using 1:2:3`, e.g. with spec "lc palette"
+  /// for points coloured by value, or style "filledcurves" for a band between y and z.
+  std::vector<double> z = {};
 };
 
 struct XYPlot {
   std::string title, xlabel, ylabel;
   std::vector<Series> series;
   int width_px = 1200, height_px = 600;
+  /// Extra gnuplot commands before `plot`, e.g. "set logscale x", "set size ratio -1",
+  /// "set cbrange [-10:10]", "set cblabel 'dB'".
+  std::vector<std::string> settings = {};
 };
 
 struct Marker {
