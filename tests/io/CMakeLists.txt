@@ -21,3 +21,10 @@ if(Python3_Interpreter_FOUND AND EXISTS ${_flat_layout})
            ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/make_flat_map.py ${_flat_layout}
            ${CMAKE_CURRENT_BINARY_DIR}/flat_map ${PROJECT_SOURCE_DIR}/examples/maps)
 endif()
+# The shipped flat survey is what scripts/make_flat_survey.py makes of the shared dataset, byte for byte.
+set(_flat_dataset ${PROJECT_SOURCE_DIR}/../shared/data/rssi-maps/kolakowski-ble-robot)
+if(Python3_Interpreter_FOUND AND EXISTS ${_flat_dataset}/calibration_df.csv)
+  add_test(NAME io.flat_survey_reproduces COMMAND sh -c "\"$0\" \"$1\" \"$2\" \"$3\" >/dev/null && for f in survey test anchors; do cmp \"$3/kolakowski_flat_$f.csv\" \"$4/kolakowski_flat_$f.csv\" || exit 1; done"
+           ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/make_flat_survey.py ${_flat_dataset}
+           ${CMAKE_CURRENT_BINARY_DIR}/flat_survey ${PROJECT_SOURCE_DIR}/examples/surveys)
+endif()

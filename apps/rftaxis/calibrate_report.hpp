@@ -1,0 +1,27 @@
+#pragma once
+// Output of `rftaxis calibrate`: the JSON report, the Markdown tables, the figures.
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <ostream>
+#include <vector>
+
+#include "rftaxis/calibrate/calibration.hpp"
+#include "rftaxis/calibrate/held_out.hpp"
+#include "rftaxis/experiment/scenario.hpp"
+
+namespace rftaxis::cli {
+
+nlohmann::json calibration_json(const calibrate::Calibration& c);
+nlohmann::json held_out_json(const std::vector<calibrate::HeldOutRow>& rows);
+
+/// Per-node and pooled table (Markdown).
+void print_calibration_table(std::ostream& out, const calibrate::Calibration& c);
+void print_held_out_table(std::ostream& out, const std::vector<calibrate::HeldOutRow>& rows);
+
+/// law_NODE.png (RSSI vs distance, fit, band), semivariogram_NODE.png, residuals_NODE.png (map),
+/// semivariogram_pooled.png. `scenario`: its walls and map outline are drawn on the maps.
+void render_calibration_figures(const calibrate::Calibration& c, const calibrate::Survey& survey,
+                                const experiment::Scenario* scenario, const std::filesystem::path& dir);
+
+}  // namespace rftaxis::cli
