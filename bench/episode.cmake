@@ -5,3 +5,9 @@ target_link_libraries(rftaxis_bench_episode PRIVATE rftaxis::experiment benchmar
                       benchmark::benchmark_main)
 target_compile_definitions(rftaxis_bench_episode PRIVATE RFTAXIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 rftaxis_warnings(rftaxis_bench_episode)
+
+# The measured flat (radio.survey) against its synthetic twin (bench/survey_bench.cpp; docs/calibrate.md).
+add_executable(rftaxis_bench_survey ${CMAKE_CURRENT_SOURCE_DIR}/survey_bench.cpp)
+target_link_libraries(rftaxis_bench_survey PRIVATE rftaxis::experiment benchmark::benchmark benchmark::benchmark_main)
+target_compile_definitions(rftaxis_bench_survey PRIVATE RFTAXIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+rftaxis_warnings(rftaxis_bench_survey)

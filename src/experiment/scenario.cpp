@@ -9,6 +9,7 @@
 
 #include "rftaxis/io/map_file.hpp"
 #include "rftaxis/world/grid_edges.hpp"
+#include "survey_field_reader.hpp"
 #include "yaml_reader.hpp"
 
 namespace rftaxis::experiment {
@@ -200,6 +201,7 @@ void read_radio(const MapReader& top, Scenario& s) {
   r.check("packet_rate_hz", m.packet_rate_hz > 0.0 && m.packet_rate_hz <= 10000.0, "must be in (0, 10000] Hz");
   m.packet_loss = r.number("packet_loss", m.packet_loss);
   r.check("packet_loss", m.packet_loss >= 0.0 && m.packet_loss < 1.0, "must be in [0, 1)");
+  if (r.has("survey")) s.survey = detail::read_survey_spec(r.map("survey"));
   r.finish();
 }
 
@@ -416,6 +418,7 @@ Scenario parse_scenario(const std::string& yaml, const std::string& source,
   read_world(top, s);
   read_radio(top, s);
   read_nodes(top, s);
+  if (s.survey) detail::attach_survey_fields(top.map("radio").map("survey"), s);
   read_robot(top, s);
   read_taxis(top, s);
   read_objective(top, s);

@@ -24,6 +24,7 @@ void ChannelSpec::validate() const {
     if (!n.position.allFinite()) throw Error("node '" + n.name + "' position: must be finite");
     if (!std::isfinite(n.tx_power_dbm)) throw Error("node '" + n.name + "' tx_power_dbm: must be finite");
   }
+  if (measured.size() > nodes.size()) throw Error("measured: more fields than nodes");
 }
 
 Channel Channel::realize(const ChannelSpec& spec, std::uint64_t environment_seed) {
@@ -33,6 +34,7 @@ Channel Channel::realize(const ChannelSpec& spec, std::uint64_t environment_seed
   c.path_loss_ = spec.path_loss;
   c.walls_ = WallMap(spec.walls);
   c.dimensions_ = spec.dimensions;
+  c.measured_ = spec.measured;
   c.wavelength_m_ = rftaxis::wavelength_m(spec.frequency_hz);
   const std::uint64_t shadow_seed = derive_seed(environment_seed, Stream::kShadowing);
   const std::uint64_t fading_seed = derive_seed(environment_seed, Stream::kFading);
@@ -71,6 +73,7 @@ double Channel::shadowing_db(std::size_t node, const Vec3& x) const {
 double Channel::fading_db(std::size_t node, const Vec3& x) const { return fading_[node].gain_db(x); }
 
 double Channel::mean_dbm(std::size_t node, const Vec3& x) const {
+  if (const MeasuredField* m = measured(node)) return m->mean_dbm(x);
   return nodes_[node].tx_power_dbm - path_loss_db(node, x) - wall_loss_db(node, x) +
          shadowing_db(node, x);
 }

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "rftaxis/core/vec.hpp"
+#include "rftaxis/experiment/survey_field.hpp"
 #include "rftaxis/radio/channel.hpp"
 #include "rftaxis/world/floor_plan.hpp"
 #include "rftaxis/world/grid.hpp"
@@ -114,6 +115,8 @@ struct Scenario {
   TaxisSpec taxis;
   ObjectiveSpec objective;
   double success_radius_m = 1.0;
+  std::optional<SurveyFieldSpec> survey;  ///< radio.survey (experiment/survey_field.hpp)
+  std::vector<SurveyFieldNode> survey_nodes;  ///< what radio.survey fitted, per node it measured
 };
 
 /// One `--set key.path=value` override; value is YAML (`[1, 2]`, `3.5`, `spsa`).

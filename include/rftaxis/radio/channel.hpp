@@ -5,12 +5,14 @@
 // `mean_dbm` is the large-scale field (no F): what an objective's optimum is judged on.
 // Immutable after realize(); every const method is thread-safe.
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "rftaxis/core/vec.hpp"
 #include "rftaxis/radio/fading.hpp"
+#include "rftaxis/radio/measured_field.hpp"
 #include "rftaxis/radio/path_loss.hpp"
 #include "rftaxis/radio/shadowing.hpp"
 #include "rftaxis/radio/walls.hpp"
@@ -32,6 +34,9 @@ struct ChannelSpec {
   std::optional<ShadowingSpec> shadowing;  ///< Absent: no shadowing.
   FadingSpec fading;
   std::vector<Node> nodes;
+  /// Per node, a measured field (radio.survey) that replaces path loss, walls and shadowing in
+  /// mean_dbm; empty, or null for a node: the synthetic model. Shared, not redrawn per episode.
+  std::vector<std::shared_ptr<const MeasuredField>> measured;
   void validate() const;
 };
 
@@ -52,8 +57,13 @@ class Channel {
   double wall_loss_db(std::size_t node, const Vec3& x) const;
   double shadowing_db(std::size_t node, const Vec3& x) const;
   double fading_db(std::size_t node, const Vec3& x) const;
-  /// Large-scale received power [dBm]: path loss, walls, shadowing; no small-scale fading.
+  /// Large-scale received power [dBm]: path loss, walls, shadowing; no small-scale fading. For a
+  /// node with a measured field, that field's mean instead (radio/measured_field.hpp).
   double mean_dbm(std::size_t node, const Vec3& x) const;
+  /// The node's measured field, or null.
+  const MeasuredField* measured(std::size_t node) const {
+    return node < measured_.size() ? measured_[node].get() : nullptr;
+  }
   /// What the antenna sees [dBm]: mean_dbm + fading. Deterministic in x.
   double received_dbm(std::size_t node, const Vec3& x) const;
 
@@ -63,6 +73,7 @@ class Channel {
   WallMap walls_;
   std::vector<CorrelatedShadowing> shadowing_;
   std::vector<MultipathFading> fading_;
+  std::vector<std::shared_ptr<const MeasuredField>> measured_;
   double wavelength_m_ = 0.125;
   int dimensions_ = 2;
 };

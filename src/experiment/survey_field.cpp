@@ -1,0 +1,110 @@
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+
+#include "rftaxis/calibrate/law_fit.hpp"
+#include "rftaxis/calibrate/semivariogram.hpp"
+#include "rftaxis/calibrate/survey.hpp"
+#include "rftaxis/experiment/survey_field.hpp"
+#include "rftaxis/io/survey_csv.hpp"
+#include "survey_field_reader.hpp"
+
+namespace rftaxis::experiment::detail {
+
+SurveyFieldSpec read_survey_spec(const MapReader& r) {
+  SurveyFieldSpec spec;
+  spec.file = r.text("file");
+  spec.nodes_file = r.text("nodes");
+  spec.neighbours = r.integer("neighbours", spec.neighbours);
+  r.check("neighbours", spec.neighbours >= 1 && spec.neighbours <= 1024, "must be in [1, 1024]");
+  spec.grid_m = r.number("grid_m", spec.grid_m);
+  r.check("grid_m", spec.grid_m >= 0.01 && spec.grid_m <= 5.0, "must be in [0.01, 5] m");
+  spec.reference_distance_m = r.number("reference_distance_m", spec.reference_distance_m);
+  r.check("reference_distance_m", spec.reference_distance_m > 0.0, "must be > 0 m");
+  spec.min_distance_m = r.number("min_distance_m", spec.min_distance_m);
+  r.check("min_distance_m", spec.min_distance_m > 0.0, "must be > 0 m");
+  spec.max_lag_m = r.number("max_lag_m", spec.max_lag_m);
+  r.check("max_lag_m", spec.max_lag_m >= 0.0, "must be >= 0 m (0: half the survey's diagonal)");
+  spec.bin_width_m = r.number("bin_width_m", spec.bin_width_m);
+  r.check("bin_width_m", spec.bin_width_m > 0.0, "must be > 0 m");
+  r.finish();
+  return spec;
+}
+
+namespace {
+
+std::filesystem::path beside(const Scenario& s, const std::string& name) {
+  std::filesystem::path file(name);
+  if (file.is_relative() && !s.source.empty() && s.source.front() != '<')
+    file = std::filesystem::path(s.source).parent_path() / file;
+  return file;
+}
+
+}  // namespace
+
+void attach_survey_fields(const MapReader& r, Scenario& s) {
+  const SurveyFieldSpec& spec = *s.survey;
+  const auto survey_file = beside(s, spec.file), nodes_file = beside(s, spec.nodes_file);
+  if (!std::filesystem::exists(survey_file)) r.fail("file", "no such file: " + survey_file.string());
+  if (!std::filesystem::exists(nodes_file)) r.fail("nodes", "no such file: " + nodes_file.string());
+  const io::SurveyCsv csv = io::read_survey_csv(survey_file);
+  const auto positions = io::read_node_positions_csv(nodes_file);
+  for (const auto& row : csv.rows)
+    if (row.position.x() < s.world.bounds_min.x() || row.position.x() > s.world.bounds_max.x() ||
+        row.position.y() < s.world.bounds_min.y() || row.position.y() > s.world.bounds_max.y())
+      throw ConfigError(csv.file, row.line, row.position.x() < s.world.bounds_min.x() || row.position.x() > s.world.bounds_max.x() ? "x_m" : "y_m",
+                        "reading outside world.bounds of " + s.source);
+  // The scenario's nodes that the survey has, with their 3-D positions from the node file.
+  std::vector<io::NodePosition> used;
+  std::vector<std::size_t> scenario_index;
+  for (std::size_t i = 0; i < s.channel.nodes.size(); ++i) {
+    const auto& n = s.channel.nodes[i];
+    if (std::find(csv.nodes.begin(), csv.nodes.end(), n.name) == csv.nodes.end()) continue;
+    const auto p = std::find_if(positions.begin(), positions.end(), [&](const io::NodePosition& q) { return q.name == n.name; });
+    if (p == positions.end())
+      throw ConfigError(nodes_file.string(), 0, "node", "node '" + n.name + "' of the survey and the scenario has no position here");
+    if ((p->position.head<2>() - n.position.head<2>()).norm() > 0.01)
+      throw ConfigError(s.source, 0, "nodes[" + std::to_string(i) + "].position",
+                        "node '" + n.name + "' is at (" + std::to_string(n.position.x()) + ", " + std::to_string(n.position.y()) +
+                            "), the survey's node file puts it at (" + std::to_string(p->position.x()) + ", " +
+                            std::to_string(p->position.y()) + ") (" + nodes_file.string() + ":" + std::to_string(p->line) + ")");
+    used.push_back(*p);
+    scenario_index.push_back(i);
+  }
+  if (used.empty()) r.fail("file", "the survey has none of the scenario's nodes");
+  // Keep only the rows of the nodes used (the survey may hold others).
+  io::SurveyCsv mine = csv;
+  mine.rows.clear();
+  for (const auto& row : csv.rows)
+    if (std::any_of(used.begin(), used.end(), [&](const io::NodePosition& p) { return p.name == csv.nodes[row.node]; }))
+      mine.rows.push_back(row);
+  const calibrate::Survey survey = calibrate::make_survey(mine, used, nodes_file.string());
+  calibrate::LawOptions law{spec.reference_distance_m, spec.min_distance_m};
+  calibrate::SemivariogramOptions so{spec.bin_width_m, spec.max_lag_m};
+  radio::FieldGrid grid;
+  grid.min = s.world.bounds_min.head<2>();
+  grid.max = s.world.bounds_max.head<2>();
+  grid.cell_m = spec.grid_m;
+  s.channel.measured.assign(s.channel.nodes.size(), nullptr);
+  s.survey_nodes.clear();
+  for (std::size_t k = 0; k < survey.nodes.size(); ++k) {
+    const auto& node = survey.nodes[k];
+    const auto pr = calibrate::node_problem(node, law);
+    const auto fit = calibrate::ols(pr.X, pr.y);
+    const auto bins = calibrate::empirical_semivariogram(pr.position, fit.residuals, pr.group, so);
+    const auto v = calibrate::fit_exponential(bins);
+    double height = 0.0;
+    std::vector<Vec3> where;
+    for (const auto& rd : node.readings) where.push_back(rd.position), height += rd.position.z();
+    height /= static_cast<double>(node.readings.size());
+    radio::MeasuredLaw ml{fit.beta[0], fit.beta[1], law.reference_distance_m, law.min_distance_m, node.position, height};
+    radio::LocalKriging kriging(where, std::vector<double>(fit.residuals.data(), fit.residuals.data() + fit.residuals.size()),
+                                {v.model.sigma_db(), v.model.range_m, v.model.nugget_sd_db()}, {spec.neighbours, 0.0});
+    auto field = std::make_shared<const radio::MeasuredField>(ml, std::move(kriging), grid);
+    s.channel.measured[scenario_index[k]] = field;
+    s.survey_nodes.push_back({node.name, node.readings.size(), fit.beta[0], fit.beta[1], v.model.sigma_db(), v.model.range_m,
+                              v.model.nugget_sd_db(), field});
+  }
+}
+
+}  // namespace rftaxis::experiment::detail
