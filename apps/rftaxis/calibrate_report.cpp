@@ -119,6 +119,8 @@ nlohmann::json held_out_json(const std::vector<calibrate::HeldOutRow>& rows) {
                  {"readings", r.readings},
                  {"law", {{"rmse_db", r.law_rmse_db}, {"median_abs_db", r.law_median_abs_db}}},
                  {"law_kriging", {{"rmse_db", r.kriged_rmse_db}, {"median_abs_db", r.kriged_median_abs_db}}},
+                 {"law_global_kriging", r.global_rmse_db < 0 ? nlohmann::json(nullptr)
+                                                           : nlohmann::json{{"rmse_db", r.global_rmse_db}, {"median_abs_db", r.global_median_abs_db}}},
                  {"mean_posterior_sd_db", r.mean_posterior_sd_db},
                  {"z_sd", r.z_sd}});
   return a;
@@ -163,12 +165,16 @@ void print_calibration_table(std::ostream& out, const calibrate::Calibration& c)
 }
 
 void print_held_out_table(std::ostream& out, const std::vector<calibrate::HeldOutRow>& rows) {
+  const bool global = !rows.empty() && rows.front().global_rmse_db >= 0;
   out << "| node | readings | law RMSE [dB] | law median abs [dB] | law + kriging RMSE [dB] | law + kriging median abs [dB] | "
-         "mean posterior sd [dB] | z sd |\n|---|---:|---:|---:|---:|---:|---:|---:|\n";
-  for (const auto& r : rows)
+      << (global ? "global kriging RMSE [dB] | global median abs [dB] | " : "")
+      << "mean posterior sd [dB] | z sd |\n|---|---:|---:|---:|---:|---:|" << (global ? "---:|---:|" : "") << "---:|---:|\n";
+  for (const auto& r : rows) {
     out << "| " << r.node << " | " << r.readings << " | " << fmt(r.law_rmse_db) << " | " << fmt(r.law_median_abs_db)
-        << " | " << fmt(r.kriged_rmse_db) << " | " << fmt(r.kriged_median_abs_db) << " | " << fmt(r.mean_posterior_sd_db)
-        << " | " << fmt(r.z_sd) << " |\n";
+        << " | " << fmt(r.kriged_rmse_db) << " | " << fmt(r.kriged_median_abs_db) << " | ";
+    if (global) out << fmt(r.global_rmse_db) << " | " << fmt(r.global_median_abs_db) << " | ";
+    out << fmt(r.mean_posterior_sd_db) << " | " << fmt(r.z_sd) << " |\n";
+  }
 }
 
 void render_calibration_figures(const calibrate::Calibration& c, const calibrate::Survey& survey,

@@ -32,7 +32,7 @@ struct CalibrateOptions {
   calibrate::CalibrationOptions fit;
   std::size_t min_readings = calibrate::kMinReadingsPerNode;
   int neighbours = 32;
-  bool figures = true, json = false;
+  bool figures = true, json = false, global = false;
 };
 
 io::NodePosition parse_node_arg(const std::string& text) {
@@ -117,7 +117,7 @@ int run_calibrate(const CalibrateOptions& o) {
     const calibrate::Survey test = calibrate::make_survey(io::read_survey_csv(o.test), used, positions_source, 1);
     radio::KrigingOptions ko;
     ko.neighbours = o.neighbours;
-    held = calibrate::held_out_prediction(c, survey, test, ko);
+    held = calibrate::held_out_prediction(c, survey, test, ko, o.global);
     j["held_out"] = {{"source", o.test}, {"neighbours", o.neighbours}, {"nodes", held_out_json(held)}};
   }
   {
@@ -165,6 +165,7 @@ void add_calibrate_command(CLI::App& app, int& exit_code) {
   sub->add_option("--min-readings", o->min_readings, "Fewest readings a node may have")
       ->check(CLI::Range(std::size_t{10}, std::size_t{1000000}))->capture_default_str();
   sub->add_option("--neighbours", o->neighbours, "Kriging neighbours (--test)")->check(CLI::Range(1, 1024))->capture_default_str();
+  sub->add_flag("--global-kriging", o->global, "--test: also the global kriging predictor (O(sites^3); what local kriging costs)");
   sub->add_option("--seed", o->fit.seed, "Seed of the bootstrap draws")->capture_default_str();
   sub->add_option("--threads", o->fit.threads, "Bootstrap threads (results identical for any value)")
       ->check(CLI::Range(1, 256))->capture_default_str();

@@ -15,7 +15,7 @@ radio::LocalKriging residual_kriging(const NodeCalibration& node, const NodeSurv
 }
 
 std::vector<HeldOutRow> held_out_prediction(const Calibration& c, const Survey& training, const Survey& test,
-                                            const radio::KrigingOptions& kriging) {
+                                            const radio::KrigingOptions& kriging, bool global) {
   std::vector<HeldOutRow> out;
   for (std::size_t i = 0; i < c.nodes.size(); ++i) {
     const NodeCalibration& nc = c.nodes[i];
@@ -51,6 +51,19 @@ std::vector<HeldOutRow> held_out_prediction(const Calibration& c, const Survey& 
     };
     row.law_median_abs_db = median_abs(row.law_error_db);
     row.kriged_median_abs_db = median_abs(row.kriged_error_db);
+    if (global) {
+      std::vector<Vec3> at;
+      for (const auto& r : t->readings) at.push_back(r.position);
+      const auto g = krig.predict_global(at);
+      std::vector<double> e;
+      double se = 0;
+      for (std::size_t k = 0; k < at.size(); ++k) {
+        e.push_back(t->readings[k].rssi_dbm - law.predict_dbm((at[k] - nc.position).norm()) - g[k].mean_db);
+        se += e.back() * e.back();
+      }
+      row.global_rmse_db = std::sqrt(se / n);
+      row.global_median_abs_db = median_abs(e);
+    }
     out.push_back(std::move(row));
   }
   return out;
