@@ -11,5 +11,9 @@ target_compile_definitions(rftaxis_cli PRIVATE RFTAXIS_SOURCE_DIR="${PROJECT_SOU
                                                RFTAXIS_DATA_FROM_BIN="${RFTAXIS_DATA_FROM_BIN}")
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/bench/scenarios DESTINATION ${CMAKE_INSTALL_DATADIR}/rftaxis/bench
         FILES_MATCHING PATTERN "*.yaml")
+# bench --flat: the flat's scenarios and what they name (relative paths ../../examples/...).
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/bench/flat DESTINATION ${CMAKE_INSTALL_DATADIR}/rftaxis/bench FILES_MATCHING PATTERN "*.yaml")
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/examples/maps ${PROJECT_SOURCE_DIR}/examples/surveys
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/rftaxis/examples)
 install(FILES ${PROJECT_SOURCE_DIR}/tests/data/scenarios/multipath_room.yaml
         DESTINATION ${CMAKE_INSTALL_DATADIR}/rftaxis/tests/data/scenarios)

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <iostream>
 
+#include "bench_flat.hpp"
 #include "bench_quartic.hpp"
 #include "bench_suite.hpp"
 #include "commands.hpp"
@@ -19,6 +20,8 @@ struct BenchOptions {
   std::optional<std::uint64_t> seed;
   std::string suite;  ///< empty: bench/scenarios under find_data_root()
   bool json = false, quick = false, skip_quality = false, skip_quartic = false;
+  bool flat = false;      ///< also the measured flat (bench/flat), its own tables
+  std::string flat_suite; ///< empty: bench/flat under find_data_root()
 };
 
 int run_bench(const BenchOptions& o) {
@@ -41,6 +44,30 @@ int run_bench(const BenchOptions& o) {
     } else {
       std::cout << "## Algorithm quality (" << o.runs << " runs per row, same seeds for every algorithm)\n\n";
       print_quality_table(std::cout, rows);
+      std::cout << "\n";
+    }
+  }
+  if (o.flat) {
+    QualityOptions q;
+    q.runs = o.runs;
+    q.threads = o.threads;
+    q.seed = o.seed;
+    q.on_row = [](const std::string& scenario, const std::string& algorithm) {
+      std::cerr << "bench: flat " << scenario << " / " << algorithm << "\n";
+    };
+    const std::filesystem::path suite =
+        o.flat_suite.empty() ? find_data_root("bench/flat", "--flat-suite") / "bench/flat" : std::filesystem::path(o.flat_suite);
+    const auto files = suite_files(suite);
+    const auto rows = run_quality_suite(files, q);
+    const auto maxima = run_flat_maximum_suite(files, q);
+    if (o.json) {
+      out["flat"] = quality_json(rows);
+      out["flat_maximum"] = flat_maximum_json(maxima);
+    } else {
+      std::cout << "## The measured flat (radio.survey; " << o.runs << " runs per row): against the anchor\n\n";
+      print_quality_table(std::cout, rows);
+      std::cout << "\n## The measured flat: against the measured field's maximum\n\n";
+      print_flat_maximum_table(std::cout, maxima);
       std::cout << "\n";
     }
   }
@@ -89,6 +116,8 @@ void add_bench_command(CLI::App& app, int& exit_code) {
   sub->add_flag("--quick", opts->quick, "Smaller quartic study (10 runs, budgets 1000 and 2000): for CI");
   sub->add_flag("--no-quality", opts->skip_quality, "Skip the scenario suite");
   sub->add_flag("--no-quartic", opts->skip_quartic, "Skip the skewed-quartic study");
+  sub->add_flag("--flat", opts->flat, "Also the measured Kolakowski flat (bench/flat, radio.survey): its own tables");
+  sub->add_option("--flat-suite", opts->flat_suite, "Directory of the flat's scenarios (default: bench/flat)");
   sub->callback([opts, &exit_code] { exit_code = run_bench(*opts); });
 }
 
