@@ -177,6 +177,70 @@ void print_held_out_table(std::ostream& out, const std::vector<calibrate::HeldOu
   }
 }
 
+nlohmann::json maximum_json(const std::vector<calibrate::MaximumAnalysis>& rows) {
+  nlohmann::json a = nlohmann::json::array();
+  for (const auto& r : rows) {
+    nlohmann::json bins = nlohmann::json::array();
+    for (const auto& b : r.by_elevation)
+      bins.push_back({{"elevation_deg", b.elevation_deg}, {"mean_residual_db", b.mean_residual_db}, {"readings", b.readings}});
+    a.push_back({{"node", r.node},
+                 {"top_readings", r.top_readings},
+                 {"top_distance_m", {{"min", r.top_distance_min_m}, {"median", r.top_distance_median_m}, {"max", r.top_distance_max_m}}},
+                 {"closest_pass_m", r.closest_pass_m},
+                 {"height_m", r.height_m},
+                 {"with_pattern", {{"p0_dbm", estimate_json(r.p0_dbm)}, {"exponent", estimate_json(r.exponent)}, {"q", estimate_json(r.pattern_q)}}},
+                 {"ring_radius_m", r.ring_radius_m},
+                 {"ring_radius_interval_m", interval_json(r.ring_radius_interval)},
+                 {"residual_sd_db", {{"law", r.law_residual_sd_db}, {"law_with_pattern", r.pattern_residual_sd_db}}},
+                 {"residual_by_elevation", bins}});
+  }
+  return a;
+}
+
+void print_maximum_table(std::ostream& out, const std::vector<calibrate::MaximumAnalysis>& rows) {
+  out << "| node | height above the tag [m] | closest pass [m] | strongest 1 %: distance min / median / max [m] | q (pattern) | "
+         "q interval | n with pattern | ring radius h sqrt(q/n) [m] | ring interval [m] | residual sd: law / with pattern [dB] |\n"
+         "|---|---:|---:|---|---:|---|---:|---:|---|---|\n";
+  for (const auto& r : rows)
+    out << "| " << r.node << " | " << fmt(r.height_m) << " | " << fmt(r.closest_pass_m) << " | " << fmt(r.top_distance_min_m)
+        << " / " << fmt(r.top_distance_median_m) << " / " << fmt(r.top_distance_max_m) << " | " << fmt(r.pattern_q.value) << " | "
+        << interval_text(r.pattern_q.interval, "%.2f") << " | " << fmt(r.exponent.value) << " | " << fmt(r.ring_radius_m) << " | "
+        << interval_text(r.ring_radius_interval, "%.2f") << " | " << fmt(r.law_residual_sd_db) << " / "
+        << fmt(r.pattern_residual_sd_db) << " |\n";
+}
+
+void render_elevation_figure(const std::vector<calibrate::MaximumAnalysis>& rows, const std::filesystem::path& dir) {
+  const char* colours[] = {"#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b", "#e377c2", "#7f7f7f"};
+  std::vector<plot::Series> series;
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const auto& r = rows[i];
+    const std::string c = colours[i % 8];
+    plot::Series pts{r.node + " (q " + fmt(r.pattern_q.value, "%.1f") + ")", {}, {}, "linespoints", "pt 7 ps 1 lw 1 lc rgb '" + c + "'"};
+    double mean = 0, w = 0;
+    for (const auto& b : r.by_elevation) {
+      if (b.readings < 20) continue;
+      pts.x.push_back(b.elevation_deg), pts.y.push_back(b.mean_residual_db);
+      mean += b.mean_residual_db * static_cast<double>(b.readings), w += static_cast<double>(b.readings);
+    }
+    // The pattern 10 q log10(cos psi), shifted to the same weighted mean over the bins drawn.
+    plot::Series curve{"", {}, {}, "lines", "dt 2 lw 2 lc rgb '" + c + "'"};
+    double cmean = 0;
+    for (const auto& b : r.by_elevation)
+      if (b.readings >= 20) cmean += 10 * r.pattern_q.value * std::log10(std::cos(b.elevation_deg * M_PI / 180)) * static_cast<double>(b.readings);
+    const double shift = w > 0 ? (mean - cmean) / w : 0.0;
+    for (int k = 0; k <= 80; ++k) {
+      const double psi = k;
+      curve.x.push_back(psi), curve.y.push_back(10 * r.pattern_q.value * std::log10(std::cos(psi * M_PI / 180)) + shift);
+    }
+    series.push_back(pts);
+    series.push_back(curve);
+  }
+  plot::render(plot::XYPlot{"Residual of the log-distance law by elevation of the anchor (dashed: 10 q log10 cos psi)",
+                            "elevation of the anchor seen from the tag [deg]", "mean residual [dB]", series, 1300, 700,
+                            {"set xrange [0:80]", "set yrange [-15:10]"}},
+               dir / "elevation.png");
+}
+
 void render_calibration_figures(const calibrate::Calibration& c, const calibrate::Survey& survey,
                                 const experiment::Scenario* scenario, const std::filesystem::path& dir) {
   const auto& lo = c.options.law;

@@ -8,6 +8,7 @@
 
 #include "rftaxis/calibrate/calibration.hpp"
 #include "rftaxis/calibrate/held_out.hpp"
+#include "rftaxis/calibrate/maximum.hpp"
 #include "rftaxis/experiment/scenario.hpp"
 
 namespace rftaxis::cli {
@@ -18,6 +19,10 @@ nlohmann::json held_out_json(const std::vector<calibrate::HeldOutRow>& rows);
 /// Per-node and pooled table (Markdown).
 void print_calibration_table(std::ostream& out, const calibrate::Calibration& c);
 void print_held_out_table(std::ostream& out, const std::vector<calibrate::HeldOutRow>& rows);
+nlohmann::json maximum_json(const std::vector<calibrate::MaximumAnalysis>& rows);
+void print_maximum_table(std::ostream& out, const std::vector<calibrate::MaximumAnalysis>& rows);
+/// elevation.png: the plain law's mean residual by elevation angle, per node, with 10 q log10(cos psi).
+void render_elevation_figure(const std::vector<calibrate::MaximumAnalysis>& rows, const std::filesystem::path& dir);
 
 /// law_NODE.png (RSSI vs distance, fit, band), semivariogram_NODE.png, residuals_NODE.png (map),
 /// semivariogram_pooled.png. `scenario`: its walls and map outline are drawn on the maps.

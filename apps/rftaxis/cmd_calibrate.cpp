@@ -14,6 +14,7 @@
 #include "commands.hpp"
 #include "rftaxis/calibrate/calibration.hpp"
 #include "rftaxis/calibrate/held_out.hpp"
+#include "rftaxis/calibrate/maximum.hpp"
 #include "rftaxis/calibrate/radio_block.hpp"
 #include "rftaxis/core/error.hpp"
 #include "rftaxis/io/survey_csv.hpp"
@@ -32,7 +33,7 @@ struct CalibrateOptions {
   calibrate::CalibrationOptions fit;
   std::size_t min_readings = calibrate::kMinReadingsPerNode;
   int neighbours = 32;
-  bool figures = true, json = false, global = false;
+  bool figures = true, json = false, global = false, maximum = true;
 };
 
 io::NodePosition parse_node_arg(const std::string& text) {
@@ -120,15 +121,27 @@ int run_calibrate(const CalibrateOptions& o) {
     held = calibrate::held_out_prediction(c, survey, test, ko, o.global);
     j["held_out"] = {{"source", o.test}, {"neighbours", o.neighbours}, {"nodes", held_out_json(held)}};
   }
+  std::vector<calibrate::MaximumAnalysis> maxima;
+  if (o.maximum) {
+    maxima = calibrate::where_is_the_maximum(c, survey);
+    j["maximum"] = maximum_json(maxima);
+  }
   {
     std::ofstream jf(dir / "calibration.json");
     jf << j.dump(2) << "\n";
   }
-  if (o.figures) render_calibration_figures(c, survey, scenario ? &*scenario : nullptr, dir);
+  if (o.figures) {
+    render_calibration_figures(c, survey, scenario ? &*scenario : nullptr, dir);
+    if (!maxima.empty()) render_elevation_figure(maxima, dir);
+  }
   if (o.json) {
     std::cout << j.dump(2) << "\n";
   } else {
     print_calibration_table(std::cout, c);
+    if (!maxima.empty()) {
+      std::cout << "\n## Where is the maximum? (strongest 1 % of the readings; law with an elevation pattern cos^q)\n\n";
+      print_maximum_table(std::cout, maxima);
+    }
     if (!held.empty()) {
       std::cout << "\n## Held-out prediction (" << o.test << ")\n\n";
       print_held_out_table(std::cout, held);
@@ -170,6 +183,7 @@ void add_calibrate_command(CLI::App& app, int& exit_code) {
   sub->add_option("--threads", o->fit.threads, "Bootstrap threads (results identical for any value)")
       ->check(CLI::Range(1, 256))->capture_default_str();
   sub->add_flag("--no-figures", [o](std::int64_t) { o->figures = false; }, "Skip the figures (no gnuplot needed)");
+  sub->add_flag("--no-maximum", [o](std::int64_t) { o->maximum = false; }, "Skip the where-is-the-maximum analysis");
   sub->add_flag("--json", o->json, "Print the JSON report instead of the tables");
   sub->callback([o, &exit_code] { exit_code = run_calibrate(*o); });
 }
