@@ -5,3 +5,6 @@ set_tests_properties(cli.end_to_end PROPERTIES TIMEOUT 300)
 add_test(NAME cli.paper_bench COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/paper_bench_test.sh $<TARGET_FILE:rftaxis_cli> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/paper_bench_out)
 add_test(NAME cli.one_world COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/one_world_test.sh $<TARGET_FILE:rftaxis_cli>
                                      ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/one_world_out)
+add_test(NAME cli.calibrate COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/calibrate_test.sh $<TARGET_FILE:rftaxis_cli>
+                                     ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/calibrate_out)
+set_tests_properties(cli.calibrate PROPERTIES TIMEOUT 300)
