@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "rftaxis/core/vec.hpp"
+#include "rftaxis/experiment/survey_field.hpp"
 #include "rftaxis/radio/channel.hpp"
 #include "rftaxis/world/floor_plan.hpp"
 #include "rftaxis/world/grid.hpp"
@@ -120,6 +121,8 @@ struct Scenario {
   /// Where each node's position was given (file, 1-based line; 0 when not from the file), for
   /// errors found after parsing (make_floor: no free path to it).
   std::vector<std::pair<std::string, int>> node_position_at;
+  std::optional<SurveyFieldSpec> survey;  ///< radio.survey (experiment/survey_field.hpp)
+  std::vector<SurveyFieldNode> survey_nodes;  ///< what radio.survey fitted, per node it measured
 };
 
 /// One `--set key.path=value` override; value is YAML (`[1, 2]`, `3.5`, `spsa`).
