@@ -55,9 +55,7 @@ seek::Objective make_objective(const Scenario& s, const radio::Channel& channel)
   return seek::BridgeObjective{index(s.objective.nodes[0]), index(s.objective.nodes[1]), s.measurement.sensitivity_dbm};
 }
 
-namespace {
-
-seek::EpisodeOptions make_options(const Scenario& s, const radio::Channel& channel) {
+seek::EpisodeOptions episode_options(const Scenario& s, const radio::Channel& channel) {
   seek::EpisodeOptions o;
   switch (s.taxis.algorithm) {
     case TaxisSpec::Algorithm::kSpsa: o.algorithm = seek::Algorithm::kSpsa; break;
@@ -106,6 +104,8 @@ seek::EpisodeOptions make_options(const Scenario& s, const radio::Channel& chann
   return o;
 }
 
+namespace {
+
 // Distance from p to segment a-b and the parameter of the closest point.
 double segment_distance(const Vec3& a, const Vec3& b, const Vec3& p, double* t) {
   const Vec3 d = b - a;
@@ -129,7 +129,7 @@ EpisodeResult run_scenario_episode(const Scenario& s, std::uint64_t master_seed,
   const std::uint64_t seed = episode_seed(master_seed, index);
   const auto channel = episode_channel(s, master_seed, index);
   const seek::Objective objective = make_objective(s, channel);
-  const seek::EpisodeOptions options = make_options(s, channel);
+  const seek::EpisodeOptions options = episode_options(s, channel);
   robot::PlatformSpec platform;
   platform.flying = s.robot.platform == RobotSpec::Platform::kFlying;
   platform.speed_mps = s.robot.speed_mps;

@@ -13,6 +13,7 @@
 
 #include "rftaxis/experiment/scenario.hpp"
 #include "rftaxis/experiment/statistics.hpp"
+#include "rftaxis/seek/episode.hpp"
 #include "rftaxis/seek/objective.hpp"
 #include "rftaxis/world/floor_plan.hpp"
 #include "rftaxis/world/grid_planner.hpp"
@@ -108,6 +109,9 @@ std::uint64_t episode_stream_seed(std::uint64_t master_seed, std::uint64_t index
 radio::Channel episode_channel(const Scenario& scenario, std::uint64_t master_seed, std::uint64_t index);
 /// The scenario's objective over that channel's node indices.
 seek::Objective make_objective(const Scenario& scenario, const radio::Channel& channel);
+/// The episode options of the scenario's taxis and robot sections (the channel gives the
+/// wavelength): what run_scenario_episode runs, and what a hardware adapter (apps/ros) runs.
+seek::EpisodeOptions episode_options(const Scenario& scenario, const radio::Channel& channel);
 
 /// Runs one episode of the scenario (environment and noise from episode_seed). Thread-safe.
 /// `floor`: the scenario's (make_floor), built here when null.
