@@ -13,6 +13,10 @@ option(RFTAXIS_BUILD_TESTS "Build the test suite" ON)
 option(RFTAXIS_BUILD_BENCH "Build the Google Benchmark suite" ON)
 option(RFTAXIS_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
 option(RFTAXIS_FUZZ "Build libFuzzer targets (needs clang)" OFF)
+# The ROS 1 nodes (apps/ros, docs/ros.md): on by default where Debian's roscpp is installed.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(RFTAXIS_ROSCPP QUIET roscpp)
+option(RFTAXIS_ROS "Build the ROS 1 nodes (apps/ros) and their tests" ${RFTAXIS_ROSCPP_FOUND})
 
 include(GNUInstallDirs)
 include(cmake/rftaxis_module.cmake)
@@ -59,6 +63,9 @@ if(RFTAXIS_BUILD_BENCH)
 endif()
 if(RFTAXIS_FUZZ)
   add_subdirectory(fuzz)
+endif()
+if(RFTAXIS_ROS)
+  add_subdirectory(apps/ros)
 endif()
 
 # Installation: headers, libraries, the CLI and a CMake package config.

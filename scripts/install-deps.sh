@@ -4,6 +4,12 @@
 set -euo pipefail
 packages=(build-essential cmake pkg-config libeigen3-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
           libgtest-dev libgmock-dev libbenchmark-dev gnuplot-nox libpcap-dev libpng-dev)
+# ROS 1 (Debian's ros_comm 1.15) for apps/ros and its tests (docs/ros.md): roscpp and the messages the
+# nodes use, actionlib + move_base_msgs (~drive: move_base), librosbag-dev (the bag replay),
+# python3-gencpp (wifi_sensor messages), rosmaster, roslaunch and rosbag (the graph tests), rostopic.
+packages+=(libroscpp-dev libstd-msgs-dev ros-std-msgs libgeometry-msgs-dev libnav-msgs-dev libactionlib-dev
+           libmove-base-msgs-dev librosbag-dev python3-gencpp python3-rosmaster python3-roslaunch python3-rosbag
+           python3-rostopic)
 if [[ "${1:-}" == "--with-fuzz" ]]; then packages+=(clang libclang-rt-14-dev); fi
 missing=()
 for p in "${packages[@]}"; do

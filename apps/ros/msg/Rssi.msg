@@ -1,0 +1,4 @@
+Header header
+string my_mac_addr
+string their_mac_addr
+float32[] rssi

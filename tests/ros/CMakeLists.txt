@@ -1,0 +1,44 @@
+# Tests of the ROS 1 adapter (apps/ros): units without a master, and graphs with a real rosmaster
+# on a free loopback port (docs/ros.md, "Tests").
+include(GoogleTest)
+find_package(GTest REQUIRED)
+find_program(RFTAXIS_ROSMASTER rosmaster PATHS /usr/bin NO_DEFAULT_PATH)
+find_program(RFTAXIS_ROSLAUNCH roslaunch PATHS /usr/bin NO_DEFAULT_PATH)
+find_program(RFTAXIS_ROSBAG rosbag PATHS /usr/bin NO_DEFAULT_PATH)
+if(NOT RFTAXIS_ROSMASTER OR NOT RFTAXIS_ROSLAUNCH OR NOT RFTAXIS_ROSBAG)
+  message(FATAL_ERROR "RFTAXIS_ROS tests need rosmaster, roslaunch and rosbag (python3-rosmaster, python3-roslaunch, "
+                      "python3-rosbag): run scripts/install-deps.sh")
+endif()
+
+# A C++17 GoogleTest executable over the adapter (ROS headers do not compile as C++20).
+function(rftaxis_ros_test name)
+  cmake_parse_arguments(T "" "" "SOURCES" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE rftaxis_ros_adapter GTest::gtest GTest::gtest_main)
+  set_target_properties(${name} PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)
+  target_compile_definitions(${name} PRIVATE RFTAXIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    RFTAXIS_ROS_DEVEL="${RFTAXIS_ROS_DEVEL}" RFTAXIS_ROS_TEST_DIR="${CMAKE_CURRENT_BINARY_DIR}"
+    RFTAXIS_ROSMASTER="${RFTAXIS_ROSMASTER}" RFTAXIS_ROSLAUNCH="${RFTAXIS_ROSLAUNCH}" RFTAXIS_ROSBAG="${RFTAXIS_ROSBAG}")
+  rftaxis_warnings(${name})
+  add_dependencies(${name} rftaxis_ros rftaxis_fake_robot)
+endfunction()
+
+# Graph tests: rosmaster + roslaunch + the nodes; each test in its own process (and master).
+rftaxis_ros_test(ros_e2e_test SOURCES ros_e2e_test.cpp ros_graph.cpp)
+gtest_discover_tests(ros_e2e_test TEST_PREFIX "ros_e2e_test." DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60
+                     PROPERTIES TIMEOUT 700 FIXTURES_SETUP ros_e2e_bag LABELS ros)
+
+# Units: no master (messages, conversion, parameters, odometry, controller, the loop offline).
+rftaxis_ros_test(ros_units_test SOURCES ros_units_test.cpp)
+gtest_discover_tests(ros_units_test TEST_PREFIX "ros_units_test." DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60
+                     PROPERTIES LABELS ros)
+
+# Faults through a relay in the test (each test its own master).
+rftaxis_ros_test(ros_fault_test SOURCES ros_fault_test.cpp ros_graph.cpp)
+gtest_discover_tests(ros_fault_test TEST_PREFIX "ros_fault_test." DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60
+                     PROPERTIES TIMEOUT 200 LABELS ros)
+
+# The bag recorded by ros_e2e_test, read back with librosbag (needs that test's fixture).
+rftaxis_ros_test(ros_bag_test SOURCES ros_bag_test.cpp)
+gtest_discover_tests(ros_bag_test TEST_PREFIX "ros_bag_test." DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60
+                     PROPERTIES FIXTURES_REQUIRED ros_e2e_bag LABELS ros)
