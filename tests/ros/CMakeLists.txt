@@ -42,3 +42,31 @@ gtest_discover_tests(ros_fault_test TEST_PREFIX "ros_fault_test." DISCOVERY_MODE
 rftaxis_ros_test(ros_bag_test SOURCES ros_bag_test.cpp)
 gtest_discover_tests(ros_bag_test TEST_PREFIX "ros_bag_test." DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60
                      PROPERTIES FIXTURES_REQUIRED ros_e2e_bag LABELS ros)
+
+# ~drive: move_base against an action server in the test.
+rftaxis_ros_test(ros_move_base_test SOURCES ros_move_base_test.cpp ros_graph.cpp)
+gtest_discover_tests(ros_move_base_test TEST_PREFIX "ros_move_base_test." DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60
+                     PROPERTIES TIMEOUT 200 LABELS ros)
+
+# The launch files parse and set what they should (roslaunch --dump-params; no master needed).
+set(_launch_env "ROS_PACKAGE_PATH=${RFTAXIS_ROS_DEVEL}/share;ROS_HOME=${CMAKE_CURRENT_BINARY_DIR};ROS_LOG_DIR=${CMAKE_CURRENT_BINARY_DIR}/log")
+add_test(NAME ros.robot_launch_parses
+         COMMAND ${RFTAXIS_ROSLAUNCH} --dump-params ${RFTAXIS_ROS_DEVEL}/share/rftaxis_ros/launch/robot.launch
+                 scenario:=/lab/taxis.yaml target_macs:=aa:bb:cc:dd:ee:ff drive:=move_base)
+set_tests_properties(ros.robot_launch_parses PROPERTIES ENVIRONMENT "${_launch_env}" LABELS ros
+  PASS_REGULAR_EXPRESSION "/rftaxis_ros/drive: move_base.*/rftaxis_ros/target_macs: aa:bb:cc:dd:ee:ff")
+add_test(NAME ros.robot_launch_needs_its_scenario
+         COMMAND ${RFTAXIS_ROSLAUNCH} --dump-params ${RFTAXIS_ROS_DEVEL}/share/rftaxis_ros/launch/robot.launch
+                 target_macs:=aa:bb:cc:dd:ee:ff)
+# (roslaunch 1.15 exits 0 on a missing arg; it says so instead, in an odd way)
+set_tests_properties(ros.robot_launch_needs_its_scenario PROPERTIES ENVIRONMENT "${_launch_env}" LABELS ros
+  PASS_REGULAR_EXPRESSION "Unable to load file|is not set" FAIL_REGULAR_EXPRESSION "/rftaxis_ros/scenario")
+add_test(NAME ros.fake_robot_launch_parses
+         COMMAND ${RFTAXIS_ROSLAUNCH} --dump-params ${RFTAXIS_ROS_DEVEL}/share/rftaxis_ros/launch/fake_robot.launch)
+set_tests_properties(ros.fake_robot_launch_parses PROPERTIES ENVIRONMENT "${_launch_env}" LABELS ros
+  PASS_REGULAR_EXPRESSION "scenarios/office.yaml.*/use_sim_time: true")
+
+# rftaxis_ros alone: bad parameters, a capture interface that cannot be opened, SIGINT.
+rftaxis_ros_test(ros_node_test SOURCES ros_node_test.cpp ros_graph.cpp)
+gtest_discover_tests(ros_node_test TEST_PREFIX "ros_node_test." DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60
+                     PROPERTIES TIMEOUT 120 LABELS ros)

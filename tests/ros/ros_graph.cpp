@@ -118,14 +118,14 @@ Master::Master(const std::string& work_dir) : dir_(work_dir) {
   }
 }
 
-bool init_test_node(const std::string& name) {
+bool init_test_node(const std::string& name, bool sim_time) {
   if (ros::isInitialized()) return false;
   int argc = 1;
   char arg0[] = "ros_test";
   char* argv[] = {arg0, nullptr};
   ros::init(argc, argv, name, ros::init_options::NoSigintHandler);
   ros::start();  // wall time for the test node: /use_sim_time is not yet set
-  ros::param::set("/use_sim_time", true);
+  ros::param::set("/use_sim_time", sim_time);
   return true;
 }
 
@@ -253,6 +253,12 @@ std::optional<std::pair<Vec2, Vec2>> Watch::truth_and_odometry() const {
     for (auto o = odom_recent_.rbegin(); o != odom_recent_.rend(); ++o)
       if (std::abs(o->t - t->t) < 1e-6) return std::make_pair(t->p, o->p);
   return std::nullopt;
+}
+
+std::optional<Stamped2> Watch::latest_odometry() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (odom_recent_.empty()) return std::nullopt;
+  return odom_recent_.back();
 }
 
 std::vector<Stamped2> Watch::truth_path() const {

@@ -59,8 +59,8 @@ class Master {
 };
 
 /// ros::init once for this process (wall time for the test node itself), then sets /use_sim_time
-/// for the nodes it starts. False when ROS was already initialised in this process.
-bool init_test_node(const std::string& name);
+/// (to `sim_time`) for the nodes it starts. False when ROS was already initialised in this process.
+bool init_test_node(const std::string& name, bool sim_time = true);
 
 struct Stamped2 {
   double t = 0.0;  ///< message stamp [s]
@@ -93,6 +93,8 @@ class Watch {
   std::map<std::string, std::string> info() const;
   /// Ground truth at the latest stamp the odometry was also seen at: (truth, odometry).
   std::optional<std::pair<Vec2, Vec2>> truth_and_odometry() const;
+  /// The latest odometry seen (stamp, position); nullopt before the first.
+  std::optional<Stamped2> latest_odometry() const;
   /// The true path (stamp, world position), every step.
   std::vector<Stamped2> truth_path() const;
   /// cmd_vel messages with the simulated time they arrived at: (t, vx, vy, wz).

@@ -10,6 +10,7 @@
   <arg name="target_macs" default="02:00:00:00:00:00"/>  <!-- the fake robot's node 0 -->
   <arg name="control_rate_hz" default="20"/>
   <arg name="holonomic" default="false"/>
+  <arg name="drive" default="cmd_vel"/>        <!-- or move_base: goals to a move_base action server -->
   <arg name="exit_when_done" default="false"/>
   <arg name="readings_log" default=""/>
   <arg name="wait_for_subscribers" default="1"/>  <!-- subscribers of rssi before the clock starts -->
@@ -39,6 +40,7 @@
     <param name="target_macs" value="$(arg target_macs)"/>
     <param name="control_rate_hz" value="$(arg control_rate_hz)"/>
     <param name="holonomic" value="$(arg holonomic)"/>
+    <param name="drive" value="$(arg drive)"/>
     <param name="exit_when_done" value="$(arg exit_when_done)"/>
     <param name="readings_log" value="$(arg readings_log)"/>
   </node>

@@ -282,10 +282,14 @@ class Node {
     status_pub_.publish(msg);
   }
 
-  // Every exit: a zero twist (twice, a base may drop one), the timers stopped.
+  // Every exit: a zero twist (twice, a base may drop one), the timers stopped. Right after start the
+  // base may not be connected yet: wait a little for it, so that the zero reaches it.
   void finish_zero() {
     control_timer_.stop();
     halt();
+    const auto until = std::chrono::steady_clock::now() + std::chrono::milliseconds(500);
+    while (cmd_vel_.getNumSubscribers() == 0 && std::chrono::steady_clock::now() < until)
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
     geometry_msgs::Twist zero;
     cmd_vel_.publish(zero);
     cmd_vel_.publish(zero);
