@@ -10,6 +10,13 @@ if(NOT RFTAXIS_ROSMASTER OR NOT RFTAXIS_ROSLAUNCH OR NOT RFTAXIS_ROSBAG)
                       "python3-rosbag): run scripts/install-deps.sh")
 endif()
 
+# Under the sanitizers, ROS's own libraries are not instrumented and keep their singletons to the
+# end: no leak report for these tests (and the nodes they start).
+set(_ros_env "")
+if(RFTAXIS_SANITIZE)
+  set(_ros_env "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
+endif()
+
 # A C++17 GoogleTest executable over the adapter (ROS headers do not compile as C++20).
 function(rftaxis_ros_test name)
   cmake_parse_arguments(T "" "" "SOURCES" ${ARGN})
@@ -26,27 +33,27 @@ endfunction()
 # Graph tests: rosmaster + roslaunch + the nodes; each test in its own process (and master).
 rftaxis_ros_test(ros_e2e_test SOURCES ros_e2e_test.cpp ros_graph.cpp)
 gtest_discover_tests(ros_e2e_test TEST_PREFIX "ros_e2e_test." DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60
-                     PROPERTIES TIMEOUT 700 FIXTURES_SETUP ros_e2e_bag LABELS ros)
+                     PROPERTIES TIMEOUT 700 FIXTURES_SETUP ros_e2e_bag LABELS ros ENVIRONMENT "${_ros_env}")
 
 # Units: no master (messages, conversion, parameters, odometry, controller, the loop offline).
 rftaxis_ros_test(ros_units_test SOURCES ros_units_test.cpp)
 gtest_discover_tests(ros_units_test TEST_PREFIX "ros_units_test." DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60
-                     PROPERTIES LABELS ros)
+                     PROPERTIES LABELS ros ENVIRONMENT "${_ros_env}")
 
 # Faults through a relay in the test (each test its own master).
 rftaxis_ros_test(ros_fault_test SOURCES ros_fault_test.cpp ros_graph.cpp)
 gtest_discover_tests(ros_fault_test TEST_PREFIX "ros_fault_test." DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60
-                     PROPERTIES TIMEOUT 200 LABELS ros)
+                     PROPERTIES TIMEOUT 200 LABELS ros ENVIRONMENT "${_ros_env}")
 
 # The bag recorded by ros_e2e_test, read back with librosbag (needs that test's fixture).
 rftaxis_ros_test(ros_bag_test SOURCES ros_bag_test.cpp)
 gtest_discover_tests(ros_bag_test TEST_PREFIX "ros_bag_test." DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60
-                     PROPERTIES FIXTURES_REQUIRED ros_e2e_bag LABELS ros)
+                     PROPERTIES FIXTURES_REQUIRED ros_e2e_bag LABELS ros ENVIRONMENT "${_ros_env}")
 
 # ~drive: move_base against an action server in the test.
 rftaxis_ros_test(ros_move_base_test SOURCES ros_move_base_test.cpp ros_graph.cpp)
 gtest_discover_tests(ros_move_base_test TEST_PREFIX "ros_move_base_test." DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60
-                     PROPERTIES TIMEOUT 200 LABELS ros)
+                     PROPERTIES TIMEOUT 200 LABELS ros ENVIRONMENT "${_ros_env}")
 
 # The launch files parse and set what they should (roslaunch --dump-params; no master needed).
 set(_launch_env "ROS_PACKAGE_PATH=${RFTAXIS_ROS_DEVEL}/share;ROS_HOME=${CMAKE_CURRENT_BINARY_DIR};ROS_LOG_DIR=${CMAKE_CURRENT_BINARY_DIR}/log")
@@ -69,4 +76,4 @@ set_tests_properties(ros.fake_robot_launch_parses PROPERTIES ENVIRONMENT "${_lau
 # rftaxis_ros alone: bad parameters, a capture interface that cannot be opened, SIGINT.
 rftaxis_ros_test(ros_node_test SOURCES ros_node_test.cpp ros_graph.cpp)
 gtest_discover_tests(ros_node_test TEST_PREFIX "ros_node_test." DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60
-                     PROPERTIES TIMEOUT 120 LABELS ros)
+                     PROPERTIES TIMEOUT 120 LABELS ros ENVIRONMENT "${_ros_env}")

@@ -28,7 +28,7 @@ double rel(const ros::Time& t) { return t.toSec() - kOrigin; }
 // One graph per test: master, this node with the relay, and fake_robot.launch routed through it.
 class FaultGraph {
  public:
-  FaultGraph(const std::string& name, Watch::Relay relay, int episode = 2) {
+  FaultGraph(const std::string& name, Watch::Relay relay, int episode = 2, int time_scale = 10) {
     dir_ = RFTAXIS_ROS_TEST_DIR "/" + name;
     std::filesystem::remove_all(dir_);
     std::filesystem::create_directories(dir_);
@@ -39,7 +39,8 @@ class FaultGraph {
     spinner_ = std::make_unique<ros::AsyncSpinner>(2);
     spinner_->start();
     watch_ = std::make_unique<Watch>(*nh_, std::move(relay));
-    launch_ = launch_fake_robot({"episode:=" + std::to_string(episode), "time_scale:=10", "fake_rssi:=fake/rssi",
+    launch_ = launch_fake_robot({"episode:=" + std::to_string(episode), "time_scale:=" + std::to_string(time_scale),
+                                 "fake_rssi:=fake/rssi",
                                  "fake_odom:=fake/odom", "wait_for_subscribers:=1", "exit_when_done:=false",
                                  "readings_log:=" + dir_ + "/readings.csv"},
                                 dir_ + "/launch.log");
@@ -160,7 +161,7 @@ TEST(RosFaults, OdometryJumpIsRemovedAndTheEstimateStillLands) {
     if (rel(m.header.stamp) >= 20.0) m.pose.pose.position.x += 4.0, m.pose.pose.position.y -= 3.0;  // a reset
     return true;
   };
-  FaultGraph g("odom_jumps", relay, 4);
+  FaultGraph g("odom_jumps", relay, 5);  // a world the node finds quickly (e2e: 170-320 s)
   if (!g.initialised()) GTEST_SKIP() << "one ROS test per process (run it through ctest)";
   ASSERT_TRUE(g.watch().wait_for([&] { return g.watch().done(); }, 90.0)) << "the episode did not end";
   g.watch().wait_for([&] { return !g.watch().status_field("termination").empty(); }, 5.0);
