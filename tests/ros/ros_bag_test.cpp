@@ -117,7 +117,8 @@ TEST_F(BagReplay, ReplayedThroughTheLoopOfflineItHearsThePublishedReadings) {
               heard.size(), bag.readings.size());
   ASSERT_GT(heard.size(), 1000U);
   ASSERT_LE(heard.size(), bag.readings.size());
-  for (std::size_t i = 0; i < heard.size(); ++i) ASSERT_EQ(format(heard[i]), format(bag.readings[i])) << "reading " << i;
+  for (std::size_t i = 0; i < heard.size(); ++i)
+    ASSERT_EQ(format(heard[i]), format(bag.readings[i])) << "reading " << i;
   // It heard every reading up to where it stopped.
   std::size_t until = 0;
   while (until < bag.readings.size() && bag.readings[until].time_s <= report.time_s) ++until;

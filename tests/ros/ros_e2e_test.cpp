@@ -72,7 +72,8 @@ TEST(RosEndToEnd, FakeRobotEpisodesLandWithinTheSuccessRadius) {
                                      "wait_for_subscribers:=" + std::to_string(k == 0 ? 3 : 2),
                                      "readings_log:=" + (k == 0 ? dir + "/episode0_readings.csv" : std::string())},
                                     tag + "_launch.log");
-    o.done = watch->wait_for([&] { return watch->done() || !launch->running(); }, kWallLimitPerEpisode_s) && watch->done();
+    o.done =
+        watch->wait_for([&] { return watch->done() || !launch->running(); }, kWallLimitPerEpisode_s) && watch->done();
     o.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     // The last status and estimate arrive with done; give them a moment.
     watch->wait_for([&] { return !watch->status_field("termination").empty() && watch->estimate(); }, 5.0);
@@ -91,10 +92,11 @@ TEST(RosEndToEnd, FakeRobotEpisodesLandWithinTheSuccessRadius) {
     if (k == 0) write_published(watch->rssi_messages(), dir + "/episode0_published.csv");
     watch.reset();
     outcomes.push_back(o);
-    std::printf("episode %d: %s, %s, estimate error %.3f m, %.1f s simulated in %.1f s wall; messages: rssi %ld, odom %ld, "
-                "cmd_vel %ld, clock %ld, ground truth %ld, status %ld\n",
-                k, o.success ? "success" : "FAILURE", o.termination.c_str(), o.error_m, o.sim_s, o.wall_s, o.counts.rssi,
-                o.counts.odom, o.counts.cmd_vel, o.counts.clock, o.counts.truth, o.counts.status);
+    std::printf(
+        "episode %d: %s, %s, estimate error %.3f m, %.1f s simulated in %.1f s wall; messages: rssi %ld, odom %ld, "
+        "cmd_vel %ld, clock %ld, ground truth %ld, status %ld\n",
+        k, o.success ? "success" : "FAILURE", o.termination.c_str(), o.error_m, o.sim_s, o.wall_s, o.counts.rssi,
+        o.counts.odom, o.counts.cmd_vel, o.counts.clock, o.counts.truth, o.counts.status);
     std::fflush(stdout);
   }
   int successes = 0;

@@ -40,9 +40,8 @@ class FaultGraph {
     spinner_->start();
     watch_ = std::make_unique<Watch>(*nh_, std::move(relay));
     launch_ = launch_fake_robot({"episode:=" + std::to_string(episode), "time_scale:=" + std::to_string(time_scale),
-                                 "fake_rssi:=fake/rssi",
-                                 "fake_odom:=fake/odom", "wait_for_subscribers:=1", "exit_when_done:=false",
-                                 "readings_log:=" + dir_ + "/readings.csv"},
+                                 "fake_rssi:=fake/rssi", "fake_odom:=fake/odom", "wait_for_subscribers:=1",
+                                 "exit_when_done:=false", "readings_log:=" + dir_ + "/readings.csv"},
                                 dir_ + "/launch.log");
   }
   ~FaultGraph() {
@@ -127,7 +126,8 @@ void expect_hold_and_resume(FaultGraph& g, double timeout_s, const char* what) {
   EXPECT_GT(path_length(path, 30.0, 40.0), 2.0) << what << ": it drives on once the stream is back";
   bool waited = false;
   for (const auto& [t, s] : g.watch().statuses())
-    if (t - kOrigin > 21.5 && t - kOrigin < 30.0 && s.find("state=waiting_for_inputs") != std::string::npos) waited = true;
+    if (t - kOrigin > 21.5 && t - kOrigin < 30.0 && s.find("state=waiting_for_inputs") != std::string::npos)
+      waited = true;
   EXPECT_TRUE(waited) << what << ": ~status says it waits for its inputs";
   EXPECT_GE(g.watch().status_number("stale_waits"), 1.0);
   expect_guarded(g.watch());
@@ -198,8 +198,8 @@ void expect_dropped_exactly(FaultGraph& g, const Tally& tally, const std::string
   const Watch& w = g.watch();
   EXPECT_EQ(w.status_number(counter), static_cast<double>(expected)) << w.status();
   EXPECT_EQ(w.status_number("readings"), static_cast<double>(tally.values)) << w.status();
-  for (const char* other : {"dropped_non_finite", "dropped_unknown_mac", "dropped_empty", "dropped_out_of_order",
-                            "dropped_bad_stamp"})
+  for (const char* other :
+       {"dropped_non_finite", "dropped_unknown_mac", "dropped_empty", "dropped_out_of_order", "dropped_bad_stamp"})
     if (other != counter) {
       EXPECT_EQ(w.status_number(other), 0.0) << other << ": " << w.status();
     }

@@ -88,7 +88,8 @@ int Child::stop(double grace_s) {
     if (!running()) break;
     ::kill(-pid_, sig);  // its own process group: the child and what it started
     const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(grace_s);
-    while (running() && std::chrono::steady_clock::now() < until) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    while (running() && std::chrono::steady_clock::now() < until)
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
   if (!reaped_) return -1;
   return WIFEXITED(status_) ? WEXITSTATUS(status_) : -WTERMSIG(status_);
@@ -132,19 +133,22 @@ bool init_test_node(const std::string& name, bool sim_time) {
 // ---- Watch ----
 
 Watch::Watch(ros::NodeHandle& nh, std::optional<Relay> relay) : nh_(nh), relay_(std::move(relay)) {
-  subs_.push_back(subscribe_fast<rosgraph_msgs::Clock>(nh_, "/clock", 100, [this](const rosgraph_msgs::Clock::ConstPtr& m) {
-    sim_now_ = m->clock.toSec();
-    std::lock_guard<std::mutex> lock(mutex_);
-    ++counts_.clock;
-  }));
-  subs_.push_back(subscribe_fast<wifi_sensor::RssiMulti>(nh_, "rssi", 1000, [this](const wifi_sensor::RssiMulti::ConstPtr& m) { on_rssi_out(*m); }));
+  subs_.push_back(
+      subscribe_fast<rosgraph_msgs::Clock>(nh_, "/clock", 100, [this](const rosgraph_msgs::Clock::ConstPtr& m) {
+        sim_now_ = m->clock.toSec();
+        std::lock_guard<std::mutex> lock(mutex_);
+        ++counts_.clock;
+      }));
+  subs_.push_back(subscribe_fast<wifi_sensor::RssiMulti>(
+      nh_, "rssi", 1000, [this](const wifi_sensor::RssiMulti::ConstPtr& m) { on_rssi_out(*m); }));
   subs_.push_back(subscribe_fast<nav_msgs::Odometry>(nh_, "odom", 1000, [this](const nav_msgs::Odometry::ConstPtr& m) {
     std::lock_guard<std::mutex> lock(mutex_);
     ++counts_.odom;
     odom_recent_.push_back({m->header.stamp.toSec(), Vec2(m->pose.pose.position.x, m->pose.pose.position.y)});
     if (odom_recent_.size() > 400) odom_recent_.pop_front();
   }));
-  subs_.push_back(subscribe_fast<nav_msgs::Odometry>(nh_, "/rftaxis_fake_robot/ground_truth", 1000, [this](const nav_msgs::Odometry::ConstPtr& m) {
+  subs_.push_back(subscribe_fast<nav_msgs::Odometry>(
+      nh_, "/rftaxis_fake_robot/ground_truth", 1000, [this](const nav_msgs::Odometry::ConstPtr& m) {
         std::lock_guard<std::mutex> lock(mutex_);
         ++counts_.truth;
         const Stamped2 s{m->header.stamp.toSec(), Vec2(m->pose.pose.position.x, m->pose.pose.position.y)};
@@ -152,42 +156,50 @@ Watch::Watch(ros::NodeHandle& nh, std::optional<Relay> relay) : nh_(nh), relay_(
         if (truth_recent_.size() > 400) truth_recent_.pop_front();
         truth_path_.push_back(s);
       }));
-  subs_.push_back(subscribe_fast<geometry_msgs::Twist>(nh_, "cmd_vel", 1000, [this](const geometry_msgs::Twist::ConstPtr& m) {
-    std::lock_guard<std::mutex> lock(mutex_);
-    ++counts_.cmd_vel;
-    commands_.push_back({sim_now_.load(), m->linear.x, m->linear.y, m->angular.z});
-  }));
-  subs_.push_back(subscribe_fast<std_msgs::String>(nh_, "/rftaxis_ros/status", 100, [this](const std_msgs::String::ConstPtr& m) {
-    std::lock_guard<std::mutex> lock(mutex_);
-    ++counts_.status;
-    status_ = m->data;
-    statuses_.emplace_back(sim_now_.load(), m->data);
-  }));
-  subs_.push_back(subscribe_fast<geometry_msgs::PointStamped>(nh_, "/rftaxis_ros/estimate", 10, [this](const geometry_msgs::PointStamped::ConstPtr& m) {
+  subs_.push_back(
+      subscribe_fast<geometry_msgs::Twist>(nh_, "cmd_vel", 1000, [this](const geometry_msgs::Twist::ConstPtr& m) {
         std::lock_guard<std::mutex> lock(mutex_);
-        estimate_ = Vec2(m->point.x, m->point.y);
+        ++counts_.cmd_vel;
+        commands_.push_back({sim_now_.load(), m->linear.x, m->linear.y, m->angular.z});
       }));
-  subs_.push_back(subscribe_fast<std_msgs::Bool>(nh_, "/rftaxis_ros/done", 10, [this](const std_msgs::Bool::ConstPtr& m) {
-    if (m->data) done_ = true;
-  }));
-  subs_.push_back(subscribe_fast<std_msgs::String>(nh_, "/rftaxis_fake_robot/info", 10, [this](const std_msgs::String::ConstPtr& m) {
-    std::lock_guard<std::mutex> lock(mutex_);
-    info_ = m->data;
-  }));
+  subs_.push_back(
+      subscribe_fast<std_msgs::String>(nh_, "/rftaxis_ros/status", 100, [this](const std_msgs::String::ConstPtr& m) {
+        std::lock_guard<std::mutex> lock(mutex_);
+        ++counts_.status;
+        status_ = m->data;
+        statuses_.emplace_back(sim_now_.load(), m->data);
+      }));
+  subs_.push_back(subscribe_fast<geometry_msgs::PointStamped>(nh_, "/rftaxis_ros/estimate", 10,
+                                                              [this](const geometry_msgs::PointStamped::ConstPtr& m) {
+                                                                std::lock_guard<std::mutex> lock(mutex_);
+                                                                estimate_ = Vec2(m->point.x, m->point.y);
+                                                              }));
+  subs_.push_back(
+      subscribe_fast<std_msgs::Bool>(nh_, "/rftaxis_ros/done", 10, [this](const std_msgs::Bool::ConstPtr& m) {
+        if (m->data) done_ = true;
+      }));
+  subs_.push_back(subscribe_fast<std_msgs::String>(nh_, "/rftaxis_fake_robot/info", 10,
+                                                   [this](const std_msgs::String::ConstPtr& m) {
+                                                     std::lock_guard<std::mutex> lock(mutex_);
+                                                     info_ = m->data;
+                                                   }));
   if (relay_) {
     rssi_pub_ = nh_.advertise<wifi_sensor::RssiMulti>("rssi", 1000);
     odom_pub_ = nh_.advertise<nav_msgs::Odometry>("odom", 1000);
     relay_timer_ = nh_.createTimer(ros::Duration(0.02), [this](const ros::TimerEvent&) {
       // rftaxis_ros and this watch listen to the relay: start relaying.
       if (fake_rssi_ || rssi_pub_.getNumSubscribers() < 2 || odom_pub_.getNumSubscribers() < 2) return;
-      fake_rssi_ = subscribe_fast<wifi_sensor::RssiMulti>(nh_, "fake/rssi", 1000, [this](const wifi_sensor::RssiMulti::ConstPtr& m) {
-        wifi_sensor::RssiMulti copy = *m;
-        if (relay_->rssi(copy, sim_now_.load(), rssi_pub_)) rssi_pub_.publish(copy);
-      });
-      fake_odom_ = subscribe_fast<nav_msgs::Odometry>(nh_, "fake/odom", 1000, [this](const nav_msgs::Odometry::ConstPtr& m) {
-        nav_msgs::Odometry copy = *m;
-        if (relay_->odom(copy, sim_now_.load())) odom_pub_.publish(copy);
-      });
+      fake_rssi_ = subscribe_fast<wifi_sensor::RssiMulti>(nh_, "fake/rssi", 1000,
+                                                          [this](const wifi_sensor::RssiMulti::ConstPtr& m) {
+                                                            wifi_sensor::RssiMulti copy = *m;
+                                                            if (relay_->rssi(copy, sim_now_.load(), rssi_pub_))
+                                                              rssi_pub_.publish(copy);
+                                                          });
+      fake_odom_ =
+          subscribe_fast<nav_msgs::Odometry>(nh_, "fake/odom", 1000, [this](const nav_msgs::Odometry::ConstPtr& m) {
+            nav_msgs::Odometry copy = *m;
+            if (relay_->odom(copy, sim_now_.load())) odom_pub_.publish(copy);
+          });
     });
   }
 }

@@ -66,9 +66,10 @@ TEST(RosMoveBase, EveryMoveIsAGoalReachedThroughTheActionServer) {
       },
       false);
   server.start();
-  auto launch = launch_fake_robot({"scenario:=" RFTAXIS_SOURCE_DIR "/tests/ros/data/office_fdsa.yaml", "drive:=move_base",
-                                   "holonomic:=true", "time_scale:=5", "lockstep_s:=0", "wait_for_subscribers:=2"},
-                                  dir + "/launch.log");
+  auto launch =
+      launch_fake_robot({"scenario:=" RFTAXIS_SOURCE_DIR "/tests/ros/data/office_fdsa.yaml", "drive:=move_base",
+                         "holonomic:=true", "time_scale:=5", "lockstep_s:=0", "wait_for_subscribers:=2"},
+                        dir + "/launch.log");
   ASSERT_TRUE(watch.wait_for([&] { return watch.done(); }, 150.0)) << "the episode did not end: " << watch.status();
   watch.wait_for([&] { return !watch.status_field("termination").empty(); }, 5.0);
   std::printf("%s\n%d goals, %d reached\n", watch.status().c_str(), goals.load(), reached.load());

@@ -41,10 +41,11 @@ NodeRun run_node(const std::string& name, const std::vector<std::string>& params
   ros::AsyncSpinner spinner(1);
   spinner.start();
   std::atomic<long> zero{0}, all{0};
-  ros::Subscriber sub = nh.subscribe<geometry_msgs::Twist>("cmd_vel", 100, [&](const geometry_msgs::Twist::ConstPtr& t) {
-    ++all;
-    if (t->linear.x == 0 && t->linear.y == 0 && t->angular.z == 0) ++zero;
-  });
+  ros::Subscriber sub =
+      nh.subscribe<geometry_msgs::Twist>("cmd_vel", 100, [&](const geometry_msgs::Twist::ConstPtr& t) {
+        ++all;
+        if (t->linear.x == 0 && t->linear.y == 0 && t->angular.z == 0) ++zero;
+      });
   std::vector<std::string> argv{kNode};
   argv.insert(argv.end(), params.begin(), params.end());
   Child node(argv, dir + "/node.log");
@@ -56,7 +57,8 @@ NodeRun run_node(const std::string& name, const std::vector<std::string>& params
     std::this_thread::sleep_for(std::chrono::duration<double>(interrupt_after_s));
     r.status = node.stop(10.0);
   } else {
-    while (node.running() && std::chrono::steady_clock::now() < until) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    while (node.running() && std::chrono::steady_clock::now() < until)
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
     r.status = node.stop(1.0);
   }
   std::this_thread::sleep_for(std::chrono::milliseconds(200));
@@ -69,8 +71,8 @@ NodeRun run_node(const std::string& name, const std::vector<std::string>& params
 }
 
 TEST(RosNode, ABadParameterIsNamedAndTheNodeExitsWithAZeroTwist) {
-  const NodeRun r = run_node("bad_parameter", {"_scenario:=" + kOffice, "_target_macs:=02:00:00:00:00:00",
-                                                 "_max_speed_mps:=-1"});
+  const NodeRun r =
+      run_node("bad_parameter", {"_scenario:=" + kOffice, "_target_macs:=02:00:00:00:00:00", "_max_speed_mps:=-1"});
   if (r.status == -100) GTEST_SKIP() << "one ROS test per process (run it through ctest)";
   EXPECT_EQ(r.status, 2) << r.log;
   EXPECT_NE(r.log.find("~max_speed_mps: must be > 0, got -1"), std::string::npos) << r.log;
@@ -79,7 +81,8 @@ TEST(RosNode, ABadParameterIsNamedAndTheNodeExitsWithAZeroTwist) {
 }
 
 TEST(RosNode, AnUnknownNodeInTargetMacsIsNamed) {
-  const NodeRun r = run_node("bad_macs", {"_scenario:=" + kOffice, "_target_macs:=02:00:00:00:00:00,02:00:00:00:00:01"});
+  const NodeRun r =
+      run_node("bad_macs", {"_scenario:=" + kOffice, "_target_macs:=02:00:00:00:00:00,02:00:00:00:00:01"});
   if (r.status == -100) GTEST_SKIP() << "one ROS test per process (run it through ctest)";
   EXPECT_EQ(r.status, 2) << r.log;
   EXPECT_NE(r.log.find("~target_macs"), std::string::npos) << r.log;
@@ -87,8 +90,8 @@ TEST(RosNode, AnUnknownNodeInTargetMacsIsNamed) {
 }
 
 TEST(RosNode, ACaptureInterfaceThatCannotBeOpenedIsAnError) {
-  const NodeRun r = run_node("bad_interface", {"_scenario:=" + kOffice, "_target_macs:=02:00:00:00:00:00",
-                                                 "_interface:=no-such-interface0"});
+  const NodeRun r = run_node(
+      "bad_interface", {"_scenario:=" + kOffice, "_target_macs:=02:00:00:00:00:00", "_interface:=no-such-interface0"});
   if (r.status == -100) GTEST_SKIP() << "one ROS test per process (run it through ctest)";
   EXPECT_EQ(r.status, 2) << r.log;
   EXPECT_NE(r.log.find("no-such-interface0"), std::string::npos) << r.log;

@@ -60,7 +60,8 @@ struct ConverterTest : ::testing::Test {
 };
 
 TEST_F(ConverterTest, ReadingsAreOnTheRobotClockWithTheirNode) {
-  convert(message(1010.5, {entry("0a:1b:2c:3d:4e:5f", 1010.25, {-60.0F}), entry("02:00:00:00:00:01", 1010.5, {-70.0F})}));
+  convert(
+      message(1010.5, {entry("0a:1b:2c:3d:4e:5f", 1010.25, {-60.0F}), entry("02:00:00:00:00:01", 1010.5, {-70.0F})}));
   ASSERT_EQ(out.size(), 2U);
   EXPECT_NEAR(out[0].time_s, 10.25, 1e-9);
   EXPECT_EQ(out[0].node, 0U);
@@ -188,7 +189,8 @@ TEST(TargetMacs, BadValuesNameTheParameter) {
   expect_config_error(malformed, "~target_macs.target", "not a MAC address");
   expect_config_error(XmlRpc::XmlRpcValue(std::string("0a:1b:2c:3d:4e:5f,0A-1B-2C-3D-4E-5F")), "~target_macs.relay",
                       "given twice");
-  expect_config_error(XmlRpc::XmlRpcValue(std::string(",02:00:00:00:00:01")), "~target_macs", "no MAC for node 'target'");
+  expect_config_error(XmlRpc::XmlRpcValue(std::string(",02:00:00:00:00:01")), "~target_macs",
+                      "no MAC for node 'target'");
   expect_config_error(XmlRpc::XmlRpcValue(), "~target_macs", "required");
   expect_config_error(XmlRpc::XmlRpcValue(std::string("0a:1b:2c:3d:4e:5f,02:00:00:00:00:01,02:00:00:00:00:02")),
                       "~target_macs", "the scenario has 2 node(s)");
@@ -231,7 +233,7 @@ TEST(OdometryTrack, AHeadingJumpRotatesTheFrameBack) {
   t.add(0.0, {0, 0, 0});
   t.add(0.1, {0.05, 0, 0});
   EXPECT_EQ(t.add(0.2, {0, 0, 1.5707963}), OdometryTrack::Added::kJump);  // reset, turned a quarter
-  t.add(0.3, {0, 0.05, 1.5707963});  // drives forward: +y in the new raw frame
+  t.add(0.3, {0, 0.05, 1.5707963});                                       // drives forward: +y in the new raw frame
   EXPECT_NEAR(t.latest().yaw, 0.0, 1e-6);
   EXPECT_TRUE(t.latest().position().isApprox(Vec2(0.10, 0.0), 1e-6));
 }
@@ -386,7 +388,8 @@ TEST(TaxisLoop, APartialScenarioHasTheLoopsSectionsOnly) {
 // step (20 ms) of command latency, as rftaxis_ros drives rftaxis_fake_robot.
 class OfflineBase final : public robot::Drive, public robot::RssiSource {
  public:
-  OfflineBase(ros_bridge::FakeWorld& world, ControlLimits l) : world_(world), ex_(l, kPeriod), track_(OdometryLimits{}) {
+  OfflineBase(ros_bridge::FakeWorld& world, ControlLimits l)
+      : world_(world), ex_(l, kPeriod), track_(OdometryLimits{}) {
     sense();
   }
   robot::MoveResult move_by(const VecN& d) override {

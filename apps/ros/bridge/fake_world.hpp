@@ -21,9 +21,9 @@ struct FakeWorldInfo {
   double speed_mps = 0.5;               ///< the base's top speed (robot.speed_mps)
   double packet_rate_hz = 30.0;
   double success_radius_m = 1.0;
-  double radius_m = 0.2;                ///< robot.radius_m
-  Vec3 start = Vec3::Zero();            ///< world frame, where odometry is zero
-  Vec3 optimum = Vec3::Zero();          ///< the objective's optimum on the large-scale field (world frame)
+  double radius_m = 0.2;        ///< robot.radius_m
+  Vec3 start = Vec3::Zero();    ///< world frame, where odometry is zero
+  Vec3 optimum = Vec3::Zero();  ///< the objective's optimum on the large-scale field (world frame)
   std::uint64_t seed = 1, episode = 0;
 };
 

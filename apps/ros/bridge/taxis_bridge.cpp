@@ -67,10 +67,12 @@ std::vector<experiment::Override> completion(const std::string& text, const std:
   if (!root["nodes"]) {
     std::vector<std::string> names = node_names.empty() ? objective_names(root) : node_names;
     if (names.empty())
-      throw ConfigError(file, 0, "objective", "required when the scenario has no nodes (the loop must know what to seek)");
+      throw ConfigError(file, 0, "objective",
+                        "required when the scenario has no nodes (the loop must know what to seek)");
     fill.push_back({"nodes", nodes_yaml(names)});
   }
-  if (!root["world"]) fill.push_back({"world", "{dimensions: 2, bounds: {min: [-10000, -10000], max: [10000, 10000]}}"});
+  if (!root["world"])
+    fill.push_back({"world", "{dimensions: 2, bounds: {min: [-10000, -10000], max: [10000, 10000]}}"});
   return fill;
 }
 
@@ -79,8 +81,10 @@ double longest_move(const experiment::Scenario& s) {
   const auto& t = s.taxis;
   constexpr double kMargin = 0.5;
   switch (t.algorithm) {
-    case A::kChemotaxis: return t.chemotaxis.run_length_m + kMargin;
-    case A::kContinuous: return 5.0 + kMargin;
+    case A::kChemotaxis:
+      return t.chemotaxis.run_length_m + kMargin;
+    case A::kContinuous:
+      return 5.0 + kMargin;
     default: {
       const double h = t.gains.calibrate ? 2.0 : t.gains.h;  // calibration's largest probe
       return t.max_step_m + 2.0 * std::sqrt(2.0) * h + kMargin;
@@ -102,8 +106,9 @@ TaxisLoop::TaxisLoop(const std::string& scenario_file, const std::vector<std::st
   const std::string text = read_text(scenario_file);
   experiment::Scenario s = experiment::parse_scenario(text, scenario_file, completion(text, scenario_file, node_names));
   if (s.world.dimensions != 2)
-    throw ConfigError(scenario_file, 0, "world.dimensions", "rftaxis_ros drives a ground base in the plane: must be 2, got " +
-                                                                std::to_string(s.world.dimensions));
+    throw ConfigError(
+        scenario_file, 0, "world.dimensions",
+        "rftaxis_ros drives a ground base in the plane: must be 2, got " + std::to_string(s.world.dimensions));
   if (s.robot.platform != experiment::RobotSpec::Platform::kGround)
     throw ConfigError(scenario_file, 0, "robot.platform", "rftaxis_ros drives a ground base: must be ground");
   // The loop needs the wavelength and the node indices; the channel's realisation is never used.

@@ -30,7 +30,7 @@ struct TaxisSettings {
   double speed_mps = 0.5;                    ///< robot.speed_mps
   double packet_rate_hz = 30.0;              ///< radio.packet_rate_hz: the node's packet rate
   double success_radius_m = 1.0;
-  double max_step_m = 2.0;                   ///< taxis.max_step_m
+  double max_step_m = 2.0;  ///< taxis.max_step_m
   /// The longest single move the algorithm makes in a clear world [m]: SA, the step guard plus
   /// two probe half-widths (calibration: 2 m each); chemotaxis, a run; continuous, its escape leg
   /// (it drives the final move to its estimate inside its orbit). The node's default step guard.
@@ -42,7 +42,7 @@ struct LoopReport {
   int iterations = 0, holds = 0;
   long packets_used = 0;
   double time_s = 0.0;
-  VecN estimate;             ///< odometry frame of the Drive
+  VecN estimate;  ///< odometry frame of the Drive
   std::string termination;
   bool arrived = false;
   double uncertainty_m = 0;  ///< continuous: radius of the estimate

@@ -36,7 +36,8 @@ void OdometryInput::on_message(const nav_msgs::Odometry& msg) {
       ROS_WARN_THROTTLE(5.0, "odom: dropped a non-finite pose (%lu so far)",
                         static_cast<unsigned long>(track_.counts().non_finite));
       return;
-    case OdometryTrack::Added::kAccepted: break;
+    case OdometryTrack::Added::kAccepted:
+      break;
   }
   last_rx_s_ = clock_.to_robot_s(received);
   if (!msg.header.frame_id.empty()) frame_id_ = msg.header.frame_id;
@@ -79,8 +80,9 @@ DriveCounts RosDriveBase::counts() const {
 }
 
 Vec2 RosDriveBase::guarded(const VecN& displacement_m) {
-  if (displacement_m.size() != 2) throw Error("rftaxis_ros: move_by: the base moves in 2D, got a move of dimension " +
-                                               std::to_string(displacement_m.size()));
+  if (displacement_m.size() != 2)
+    throw Error("rftaxis_ros: move_by: the base moves in 2D, got a move of dimension " +
+                std::to_string(displacement_m.size()));
   Vec2 d = displacement_m.head<2>();
   if (!d.allFinite()) throw Error("rftaxis_ros: move_by: the displacement is not finite");
   const double length = d.norm();
@@ -126,8 +128,8 @@ robot::MoveResult CmdVelDrive::move_by(const VecN& displacement_m) {
   result.displacement_m = VecN(odom_.pose().position() - start.position());
   result.blocked = outcome.blocked;
   if (outcome.blocked) result.contact_normal = VecN(outcome.contact_normal);
-  ROS_DEBUG("move (%.3f, %.3f) from (%.3f, %.3f, yaw %.3f): %s, moved (%.3f, %.3f)", d.x(), d.y(),
-                  start.x, start.y, start.yaw, outcome.reason.c_str(), result.displacement_m.x(), result.displacement_m.y());
+  ROS_DEBUG("move (%.3f, %.3f) from (%.3f, %.3f, yaw %.3f): %s, moved (%.3f, %.3f)", d.x(), d.y(), start.x, start.y,
+            start.yaw, outcome.reason.c_str(), result.displacement_m.x(), result.displacement_m.y());
   return result;
 }
 
@@ -164,8 +166,8 @@ void CmdVelDrive::control_tick() {
   const bool waiting = std::string(executor_.state()) == "waiting";
   if (waiting && !was_waiting) {
     ++counts_.stale_waits;
-    ROS_WARN("inputs stale (%s%s): holding with a zero twist until they return", gate_.odom_fresh(now) ? "" : "no odometry ",
-             gate_.rssi_fresh(now) ? "" : "no rssi");
+    ROS_WARN("inputs stale (%s%s): holding with a zero twist until they return",
+             gate_.odom_fresh(now) ? "" : "no odometry ", gate_.rssi_fresh(now) ? "" : "no rssi");
   } else if (was_waiting && !waiting) {
     ROS_INFO("inputs back: resuming");
   }
@@ -295,11 +297,16 @@ void MoveBaseDrive::halt() {
 
 std::string MoveBaseDrive::state() const {
   switch (state_.load()) {
-    case 1: return "moving";
-    case 2: return "holding";
-    case 3: return "waiting";
-    case 4: return "stopped";
-    default: return "idle";
+    case 1:
+      return "moving";
+    case 2:
+      return "holding";
+    case 3:
+      return "waiting";
+    case 4:
+      return "stopped";
+    default:
+      return "idle";
   }
 }
 

@@ -52,9 +52,9 @@ class OdometryInput {
 struct DriveSettings {
   ControlLimits control;
   double control_period_s = 0.05;
-  double max_move_m = 4.0;       ///< step guard: longer moves are clipped to it
-  double odom_timeout_s = 0.5;   ///< no odometry for this long: stale
-  double rssi_timeout_s = 1.0;   ///< no accepted RSSI for this long: stale
+  double max_move_m = 4.0;      ///< step guard: longer moves are clipped to it
+  double odom_timeout_s = 0.5;  ///< no odometry for this long: stale
+  double rssi_timeout_s = 1.0;  ///< no accepted RSSI for this long: stale
   double move_base_timeout_s = 60.0;
   std::string move_base_action = "move_base";
 };
@@ -70,7 +70,9 @@ class InputGate {
  public:
   InputGate(const OdometryInput& odom, std::function<double()> last_rssi_rx_s, double odom_timeout_s,
             double rssi_timeout_s)
-      : odom_(odom), last_rssi_(std::move(last_rssi_rx_s)), odom_timeout_s_(odom_timeout_s),
+      : odom_(odom),
+        last_rssi_(std::move(last_rssi_rx_s)),
+        odom_timeout_s_(odom_timeout_s),
         rssi_timeout_s_(rssi_timeout_s) {}
   bool odom_fresh(double now_s) const { return now_s - odom_.last_rx_s() <= odom_timeout_s_; }
   /// True when no RSSI gate is set (a monitor interface is polled, not pushed).

@@ -81,14 +81,17 @@ FakeConfig read_config(const ros::NodeHandle& nh, std::size_t nodes) {
   nh.param<std::string>("odom_frame", c.odom_frame, c.odom_frame);
   nh.param<std::string>("base_frame", c.base_frame, c.base_frame);
   nh.param<std::string>("world_frame", c.world_frame, c.world_frame);
-  for (const auto& [key, v] : {std::pair<const char*, double>{"~time_scale", c.time_scale}, {"~step_s", c.step_s},
-                               {"~max_turn_rate_radps", c.max_turn_rate_radps}, {"~cmd_timeout_s", c.cmd_timeout_s},
+  for (const auto& [key, v] : {std::pair<const char*, double>{"~time_scale", c.time_scale},
+                               {"~step_s", c.step_s},
+                               {"~max_turn_rate_radps", c.max_turn_rate_radps},
+                               {"~cmd_timeout_s", c.cmd_timeout_s},
                                {"~start_time_s", c.start_time_s}})
     if (!(v > 0.0 && std::isfinite(v))) fail(key, "must be > 0, got " + std::to_string(v));
   if (!(c.duration_s >= 0.0)) fail("~duration_s", "must be >= 0");
   XmlRpc::XmlRpcValue macs;
   if (nh.getParam("node_macs", macs)) {
-    if (macs.getType() != XmlRpc::XmlRpcValue::TypeArray) fail("~node_macs", "must be a list of MACs (the i-th is node i)");
+    if (macs.getType() != XmlRpc::XmlRpcValue::TypeArray)
+      fail("~node_macs", "must be a list of MACs (the i-th is node i)");
     for (int i = 0; i < macs.size(); ++i) {
       if (macs[i].getType() != XmlRpc::XmlRpcValue::TypeString) fail("~node_macs", "must be a list of strings");
       c.node_macs.push_back(static_cast<std::string>(macs[i]));
@@ -165,7 +168,8 @@ int run(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
   bool sim_time = false;
   ros::param::param("/use_sim_time", sim_time, false);
   if (!sim_time && c.time_scale != 1.0) {
-    ROS_WARN("~time_scale %.3g ignored: /use_sim_time is not set, so the fake robot runs on the wall clock", c.time_scale);
+    ROS_WARN("~time_scale %.3g ignored: /use_sim_time is not set, so the fake robot runs on the wall clock",
+             c.time_scale);
     c.time_scale = 1.0;
   }
 
@@ -194,11 +198,13 @@ int run(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
     optimum_pub.publish(p);
     std::ostringstream o;
     o.precision(17);
-    o << "scenario=" << scenario << " seed=" << info.seed << " episode=" << info.episode << " start_x=" << info.start.x()
-      << " start_y=" << info.start.y() << " start_yaw=" << c.start_yaw << " optimum_x=" << info.optimum.x()
-      << " optimum_y=" << info.optimum.y() << " success_radius_m=" << info.success_radius_m
-      << " speed_mps=" << info.speed_mps << " packet_rate_hz=" << info.packet_rate_hz;
-    for (std::size_t i = 0; i < info.node_names.size(); ++i) o << " node" << i << "=" << info.node_names[i] << "@" << c.node_macs[i];
+    o << "scenario=" << scenario << " seed=" << info.seed << " episode=" << info.episode
+      << " start_x=" << info.start.x() << " start_y=" << info.start.y() << " start_yaw=" << c.start_yaw
+      << " optimum_x=" << info.optimum.x() << " optimum_y=" << info.optimum.y()
+      << " success_radius_m=" << info.success_radius_m << " speed_mps=" << info.speed_mps
+      << " packet_rate_hz=" << info.packet_rate_hz;
+    for (std::size_t i = 0; i < info.node_names.size(); ++i)
+      o << " node" << i << "=" << info.node_names[i] << "@" << c.node_macs[i];
     std_msgs::String s;
     s.data = o.str();
     info_pub.publish(s);
@@ -302,10 +308,11 @@ int run(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
     std::this_thread::sleep_until(due);
   }
   const ros_bridge::FakeWorldTruth truth = world->truth();
-  ROS_INFO("stopped at %.2f s: %ld steps, %ld rssi messages, %ld packets heard of %ld sent, path %.2f m, %ld cmd_vel, "
-           "%ld lockstep waits",
-           world->now_s(), steps, rssi_messages, truth.packets_received, truth.packets_sent, truth.path_length_m,
-           command.count, lockstep_waits);
+  ROS_INFO(
+      "stopped at %.2f s: %ld steps, %ld rssi messages, %ld packets heard of %ld sent, path %.2f m, %ld cmd_vel, "
+      "%ld lockstep waits",
+      world->now_s(), steps, rssi_messages, truth.packets_received, truth.packets_sent, truth.path_length_m,
+      command.count, lockstep_waits);
   spinner.stop();
   return 0;
 }

@@ -48,10 +48,12 @@ std::map<std::string, std::uint32_t> parse_target_macs(const XmlRpc::XmlRpcValue
   };
   switch (v.getType()) {
     case XmlRpc::XmlRpcValue::TypeStruct:
-      for (auto it = v.begin(); it != v.end(); ++it) pairs.emplace_back(it->first, as_string(it->second, key + "." + it->first));
+      for (auto it = v.begin(); it != v.end(); ++it)
+        pairs.emplace_back(it->first, as_string(it->second, key + "." + it->first));
       break;
     case XmlRpc::XmlRpcValue::TypeArray:
-      for (int i = 0; i < v.size(); ++i) by_index(static_cast<std::size_t>(i), as_string(v[i], key + "[" + std::to_string(i) + "]"));
+      for (int i = 0; i < v.size(); ++i)
+        by_index(static_cast<std::size_t>(i), as_string(v[i], key + "[" + std::to_string(i) + "]"));
       break;
     case XmlRpc::XmlRpcValue::TypeString: {
       std::stringstream ss(static_cast<std::string>(v));
@@ -65,8 +67,10 @@ std::map<std::string, std::uint32_t> parse_target_macs(const XmlRpc::XmlRpcValue
       }
       break;
     }
-    case XmlRpc::XmlRpcValue::TypeInvalid: fail(key, "required: the MAC address of each node the objective uses");
-    default: fail(key, "must be a mapping {node: MAC}, a list of MACs or a comma-separated string");
+    case XmlRpc::XmlRpcValue::TypeInvalid:
+      fail(key, "required: the MAC address of each node the objective uses");
+    default:
+      fail(key, "must be a mapping {node: MAC}, a list of MACs or a comma-separated string");
   }
   std::map<std::string, std::uint32_t> out;
   for (const auto& [name, text] : pairs) {
@@ -101,10 +105,11 @@ NodeConfig read_node_config(const ros::NodeHandle& nh, std::unique_ptr<ros_bridg
   c.macs = parse_target_macs(macs, s);
 
   nh.param<std::string>("drive", c.drive, "cmd_vel");
-  if (c.drive != "cmd_vel" && c.drive != "move_base") fail("~drive", "must be cmd_vel or move_base, got '" + c.drive + "'");
+  if (c.drive != "cmd_vel" && c.drive != "move_base")
+    fail("~drive", "must be cmd_vel or move_base, got '" + c.drive + "'");
   if (c.drive == "move_base" && !s.goto_style && s.algorithm != "chemotaxis")
-    fail("~drive", "move_base takes goals; taxis.algorithm " + s.algorithm +
-                       " steers continuously in short moves: use cmd_vel");
+    fail("~drive",
+         "move_base takes goals; taxis.algorithm " + s.algorithm + " steers continuously in short moves: use cmd_vel");
   nh.param<std::string>("interface", c.interface, "");
 
   DriveSettings& d = c.drive_settings;

@@ -13,17 +13,17 @@
 namespace rftaxis::ros_adapter {
 
 struct NodeConfig {
-  std::string scenario;                         ///< ~scenario (required)
-  std::map<std::string, std::uint32_t> macs;    ///< ~target_macs: canonical MAC -> node index
-  std::string drive = "cmd_vel";                ///< ~drive: cmd_vel | move_base
-  std::string interface;                        ///< ~interface: monitor interface ("" = the rssi topic)
-  DriveSettings drive_settings;                 ///< limits, rates, timeouts
+  std::string scenario;                       ///< ~scenario (required)
+  std::map<std::string, std::uint32_t> macs;  ///< ~target_macs: canonical MAC -> node index
+  std::string drive = "cmd_vel";              ///< ~drive: cmd_vel | move_base
+  std::string interface;                      ///< ~interface: monitor interface ("" = the rssi topic)
+  DriveSettings drive_settings;               ///< limits, rates, timeouts
   double odom_jump_m = 0.5, odom_jump_rad = 0.5;
   double rssi_grace_s = 0.05;
   double status_rate_hz = 1.0;
-  std::uint64_t seed = 1;                       ///< ~seed (default: the scenario's)
-  std::string readings_log;                     ///< ~readings_log ("" = none)
-  bool exit_when_done = false;                  ///< ~exit_when_done
+  std::uint64_t seed = 1;       ///< ~seed (default: the scenario's)
+  std::string readings_log;     ///< ~readings_log ("" = none)
+  bool exit_when_done = false;  ///< ~exit_when_done
 };
 
 /// Reads ~scenario (building `loop`) and every other parameter; throws rftaxis::ConfigError.

@@ -19,11 +19,11 @@
 namespace rftaxis::ros_adapter {
 
 struct OdometryLimits {
-  double max_speed_mps = 0.5;        ///< the base's top speed
+  double max_speed_mps = 0.5;  ///< the base's top speed
   double max_turn_rate_radps = 1.5;
-  double jump_m = 0.5;               ///< > 0: slack over what the base can drive between two poses
-  double jump_rad = 0.5;             ///< > 0
-  double history_s = 120.0;          ///< > 0: poses kept for odometry_at
+  double jump_m = 0.5;       ///< > 0: slack over what the base can drive between two poses
+  double jump_rad = 0.5;     ///< > 0
+  double history_s = 120.0;  ///< > 0: poses kept for odometry_at
 };
 
 struct OdometryCounts {
@@ -57,7 +57,7 @@ class OdometryTrack {
   Pose2 map(const Pose2& raw) const;
 
   OdometryLimits limits_;
-  double phi_ = 0.0;  // T: rotation
+  double phi_ = 0.0;       // T: rotation
   Vec2 t_ = Vec2::Zero();  // T: translation
   Pose2 last_raw_;
   std::deque<Sample> history_;

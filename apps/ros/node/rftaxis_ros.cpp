@@ -114,11 +114,11 @@ class Node {
         RssiConverter converter(config_.macs, *clock_, 1.0 / s.packet_rate_hz);
         rssi_ = std::make_unique<RosRssiSource>(std::move(converter), *clock_, config_.rssi_grace_s, g_stop,
                                                 config_.readings_log);
-        rssi_sub_ = nh_.subscribe("rssi", 200, &RosRssiSource::on_message, rssi_.get(),
-                                  ros::TransportHints().tcpNoDelay());
-        gate_ = std::make_unique<InputGate>(*odom_, [this] { return rssi_->last_accepted_rx_s(); },
-                                            config_.drive_settings.odom_timeout_s,
-                                            config_.drive_settings.rssi_timeout_s);
+        rssi_sub_ =
+            nh_.subscribe("rssi", 200, &RosRssiSource::on_message, rssi_.get(), ros::TransportHints().tcpNoDelay());
+        gate_ = std::make_unique<InputGate>(
+            *odom_, [this] { return rssi_->last_accepted_rx_s(); }, config_.drive_settings.odom_timeout_s,
+            config_.drive_settings.rssi_timeout_s);
       } else {
         bool sim_time = false;
         ros::param::param("/use_sim_time", sim_time, false);
@@ -168,9 +168,8 @@ class Node {
     } catch (const Interrupted&) {
       return false;
     }
-    status_timer_ = nh_.createTimer(ros::Duration(1.0 / config_.status_rate_hz), [this](const ros::TimerEvent&) {
-      publish_status();
-    });
+    status_timer_ = nh_.createTimer(ros::Duration(1.0 / config_.status_rate_hz),
+                                    [this](const ros::TimerEvent&) { publish_status(); });
     return true;
   }
 
@@ -259,13 +258,15 @@ class Node {
     }
     if (rssi_) {
       const RssiCounts c = rssi_->counts();
-      o << " rssi_messages=" << c.messages << " readings=" << c.accepted << " dropped_non_finite=" << c.dropped_non_finite
-        << " dropped_unknown_mac=" << c.dropped_unknown_mac << " dropped_empty=" << c.dropped_empty
-        << " dropped_out_of_order=" << c.dropped_out_of_order << " dropped_bad_stamp=" << c.dropped_bad_stamp;
+      o << " rssi_messages=" << c.messages << " readings=" << c.accepted
+        << " dropped_non_finite=" << c.dropped_non_finite << " dropped_unknown_mac=" << c.dropped_unknown_mac
+        << " dropped_empty=" << c.dropped_empty << " dropped_out_of_order=" << c.dropped_out_of_order
+        << " dropped_bad_stamp=" << c.dropped_bad_stamp;
     }
     if (odom_) {
       const OdometryCounts c = odom_->counts();
-      o << " odom_messages=" << c.accepted << " odom_jumps=" << c.jumps << " odom_dropped=" << c.out_of_order + c.non_finite;
+      o << " odom_messages=" << c.accepted << " odom_jumps=" << c.jumps
+        << " odom_dropped=" << c.out_of_order + c.non_finite;
     }
     if (drive_ != nullptr) {
       const DriveCounts c = cmd_drive_ ? cmd_drive_->counts() : move_base_->counts();

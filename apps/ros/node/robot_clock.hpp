@@ -1,10 +1,10 @@
 #pragma once
 // The robot's clock for the loop: ROS time (the simulated /clock under /use_sim_time) since the
 // instant the node's time became valid. Message stamps map onto it exactly (ros::Time arithmetic).
+#include <ros/time.h>
+
 #include <atomic>
 #include <stdexcept>
-
-#include <ros/time.h>
 
 namespace rftaxis::ros_adapter {
 

@@ -13,6 +13,9 @@
 // Delivery (RosRssiSource::poll(until_s)): every accepted reading stamped <= until_s, in order.
 // Readings travel a little after they are stamped, so poll waits until one stamped after until_s
 // has arrived, or until the clock passes until_s + grace_s (grace: 1.5 packet periods by default).
+#include <ros/time.h>
+#include <wifi_sensor/RssiMulti.h>
+
 #include <atomic>
 #include <condition_variable>
 #include <cstdint>
@@ -25,22 +28,19 @@
 #include <string>
 #include <vector>
 
-#include <ros/time.h>
-#include <wifi_sensor/RssiMulti.h>
-
 #include "rftaxis/robot/interfaces.hpp"
 #include "robot_clock.hpp"
 
 namespace rftaxis::ros_adapter {
 
 struct RssiCounts {
-  std::uint64_t messages = 0;             ///< RssiMulti messages received
-  std::uint64_t accepted = 0;             ///< readings accepted
-  std::uint64_t dropped_non_finite = 0;   ///< NaN / inf values
-  std::uint64_t dropped_unknown_mac = 0;  ///< values of entries whose MAC is not a target (or malformed)
-  std::uint64_t dropped_empty = 0;        ///< messages with no data + entries with no values
-  std::uint64_t dropped_out_of_order = 0; ///< values stamped before the last accepted reading
-  std::uint64_t dropped_bad_stamp = 0;    ///< values stamped too far after their receipt
+  std::uint64_t messages = 0;              ///< RssiMulti messages received
+  std::uint64_t accepted = 0;              ///< readings accepted
+  std::uint64_t dropped_non_finite = 0;    ///< NaN / inf values
+  std::uint64_t dropped_unknown_mac = 0;   ///< values of entries whose MAC is not a target (or malformed)
+  std::uint64_t dropped_empty = 0;         ///< messages with no data + entries with no values
+  std::uint64_t dropped_out_of_order = 0;  ///< values stamped before the last accepted reading
+  std::uint64_t dropped_bad_stamp = 0;     ///< values stamped too far after their receipt
   std::uint64_t dropped() const {
     return dropped_non_finite + dropped_unknown_mac + dropped_empty + dropped_out_of_order + dropped_bad_stamp;
   }
@@ -98,7 +98,7 @@ class RosRssiSource final : public robot::RssiSource {
   double grace_s_;
   const std::atomic<bool>& stop_;
   std::deque<robot::RssiReading> queue_;
-  double latest_s_ = -std::numeric_limits<double>::infinity();     // stamp of the latest accepted
+  double latest_s_ = -std::numeric_limits<double>::infinity();  // stamp of the latest accepted
   double last_rx_s_ = -std::numeric_limits<double>::infinity();
   std::uint64_t delivered_ = 0;
   std::vector<robot::RssiReading> scratch_;

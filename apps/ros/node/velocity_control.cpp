@@ -77,8 +77,8 @@ void CommandExecutor::begin_move(const Vec2& displacement, const Pose2& pose, do
   target_ = from_ + displacement;
   const double dist = displacement.norm();
   // Time to drive it twice over, turn half round, and notice a stall.
-  deadline_s_ = now_s + 2.0 * dist / limits_.max_speed_mps + kPi / limits_.max_turn_rate_radps +
-                limits_.stall_time_s + 2.0;
+  deadline_s_ =
+      now_s + 2.0 * dist / limits_.max_speed_mps + kPi / limits_.max_turn_rate_radps + limits_.stall_time_s + 2.0;
   stall_ref_ = pose.position();
   stall_ref_s_ = now_s;
   last_tick_s_ = now_s;
@@ -137,7 +137,8 @@ Twist2 CommandExecutor::tick(double now_s, const Pose2& pose, bool inputs_fresh)
       if (now_s >= hold_end_s_) finish(false, "held");
       last_ = {};
       return last_;
-    case Phase::kMove: break;
+    case Phase::kMove:
+      break;
   }
   const Vec2 remaining = target_ - pose.position();
   const double dist = remaining.norm();
@@ -149,7 +150,8 @@ Twist2 CommandExecutor::tick(double now_s, const Pose2& pose, bool inputs_fresh)
     return last_;
   }
   const Twist2 t = twist_toward(pose, from_, target_, limits_, period_s_);
-  const Vec2 u = (target_ - from_).norm() > 1e-9 ? Vec2((target_ - from_).normalized()) : Vec2(remaining / std::max(dist, 1e-9));
+  const Vec2 u =
+      (target_ - from_).norm() > 1e-9 ? Vec2((target_ - from_).normalized()) : Vec2(remaining / std::max(dist, 1e-9));
   const double along = remaining.dot(u);
   if (along <= 1.5 * limits_.max_speed_mps * period_s_ && (t.vx != 0.0 || t.vy != 0.0)) {
     // It gets there, or within half a period's drive, with this twist: the command is over, and the
@@ -182,9 +184,12 @@ Twist2 CommandExecutor::tick(double now_s, const Pose2& pose, bool inputs_fresh)
 const char* CommandExecutor::state() const {
   if (waiting_) return "waiting";
   switch (phase_) {
-    case Phase::kMove: return "moving";
-    case Phase::kHold: return "holding";
-    default: return "idle";
+    case Phase::kMove:
+      return "moving";
+    case Phase::kHold:
+      return "holding";
+    default:
+      return "idle";
   }
 }
 

@@ -42,16 +42,16 @@ struct Twist2 {
 };
 
 struct ControlLimits {
-  double max_speed_mps = 0.5;       ///< > 0
-  double max_turn_rate_radps = 1.5; ///< > 0
-  double goal_tolerance_m = 0.03;   ///< > 0
-  double heading_gain = 3.0;        ///< [1/s] > 0: turn rate per radian of heading error
-  double cross_gain = 2.0;          ///< [1/m] > 0: heading correction per metre off the segment
-  double align_rad = 0.5;           ///< differential: turn in place above this heading error, in (0, pi/2]
+  double max_speed_mps = 0.5;        ///< > 0
+  double max_turn_rate_radps = 1.5;  ///< > 0
+  double goal_tolerance_m = 0.03;    ///< > 0
+  double heading_gain = 3.0;         ///< [1/s] > 0: turn rate per radian of heading error
+  double cross_gain = 2.0;           ///< [1/m] > 0: heading correction per metre off the segment
+  double align_rad = 0.5;            ///< differential: turn in place above this heading error, in (0, pi/2]
   bool holonomic = false;
-  bool reverse = true;              ///< differential: back up to targets behind
-  double stall_time_s = 0.3;        ///< > 0 (the node's default: max(0.3, 4 stall_distance_m / max_speed_mps))
-  double stall_distance_m = 0.05;   ///< > 0
+  bool reverse = true;             ///< differential: back up to targets behind
+  double stall_time_s = 0.3;       ///< > 0 (the node's default: max(0.3, 4 stall_distance_m / max_speed_mps))
+  double stall_distance_m = 0.05;  ///< > 0
   /// Throws rftaxis::ConfigError naming the parameter (as the node spells it, "~max_speed_mps").
   void validate() const;
 };
