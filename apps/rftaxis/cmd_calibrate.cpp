@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <sstream>
 
 #include "calibrate_report.hpp"
@@ -109,6 +110,15 @@ int run_calibrate(const CalibrateOptions& o) {
     for (const auto& r : n.readings) height += std::abs(n.position.z() - r.position.z()), ++count, weakest = std::min(weakest, r.rssi_dbm);
   rb.mean_height_m = count ? height / static_cast<double>(count) : 0.0;
   rb.min_rssi_dbm = weakest;
+  // Nodes above (or below) the readings: the block carries their heights and antenna patterns, so
+  // the synthetic model puts the maximum where the survey saw it (docs/calibrate.md).
+  std::optional<calibrate::PatternLaw> pattern;
+  if (rb.mean_height_m > 0.0) {
+    pattern = calibrate::fit_pattern_law(survey, o.fit.law);
+    rb.pattern = &*pattern;
+    j["pattern_law"] = {{"exponent", pattern->exponent}, {"p0_dbm", pattern->p0_dbm}, {"q", pattern->q},
+                        {"height_m", pattern->height_m}, {"residual_sd_db", pattern->residual_sd_db}};
+  }
   {
     std::ofstream y(dir / "radio.yaml");
     y << calibrate::radio_block_yaml(c, rb);

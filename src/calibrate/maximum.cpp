@@ -4,8 +4,51 @@
 #include <cmath>
 
 #include "rftaxis/calibrate/correlated_fit.hpp"
+#include "rftaxis/radio/antenna.hpp"
 
 namespace rftaxis::calibrate {
+
+double pattern_regressor(const Vec3& offset) { return radio::ElevationPattern{1.0}.gain_db(offset); }
+
+PatternLaw fit_pattern_law(const Survey& survey, const LawOptions& lo) {
+  const RegressionProblem plain = pooled_problem(survey, lo);  // [node indicators, law regressor]
+  const auto k = static_cast<Eigen::Index>(survey.nodes.size());
+  std::vector<Eigen::Index> row_of_node;  // first row of each node in pooled_problem's order
+  Eigen::Index row = 0;
+  for (const auto& node : survey.nodes) row_of_node.push_back(row), row += static_cast<Eigen::Index>(node.readings.size());
+  std::vector<bool> free(survey.nodes.size(), true);  // q fitted (true) or held at 0
+  for (;;) {
+    std::vector<std::size_t> fitted;
+    for (std::size_t g = 0; g < free.size(); ++g)
+      if (free[g]) fitted.push_back(g);
+    Eigen::MatrixXd X = Eigen::MatrixXd::Zero(plain.X.rows(), k + 1 + static_cast<Eigen::Index>(fitted.size()));
+    X.leftCols(k + 1) = plain.X;
+    for (std::size_t c = 0; c < fitted.size(); ++c) {
+      const NodeSurvey& node = survey.nodes[fitted[c]];
+      for (std::size_t r = 0; r < node.readings.size(); ++r)
+        X(row_of_node[fitted[c]] + static_cast<Eigen::Index>(r), k + 1 + static_cast<Eigen::Index>(c)) =
+            pattern_regressor(node.readings[r].position - node.position);
+    }
+    const OlsResult fit = ols(X, plain.y);
+    bool negative = false;
+    for (std::size_t c = 0; c < fitted.size(); ++c)
+      if (fit.beta[k + 1 + static_cast<Eigen::Index>(c)] < 0.0) free[fitted[c]] = false, negative = true;
+    if (negative) continue;  // refit with those nodes isotropic (at most one pass per node)
+    PatternLaw law;
+    law.exponent = fit.beta[k];
+    law.q.assign(survey.nodes.size(), 0.0);
+    for (std::size_t c = 0; c < fitted.size(); ++c) law.q[fitted[c]] = fit.beta[k + 1 + static_cast<Eigen::Index>(c)];
+    for (std::size_t g = 0; g < survey.nodes.size(); ++g) {
+      const NodeSurvey& node = survey.nodes[g];
+      law.p0_dbm.push_back(fit.beta[static_cast<Eigen::Index>(g)]);
+      double height = 0.0;
+      for (const auto& r : node.readings) height += node.position.z() - r.position.z();
+      law.height_m.push_back(node.readings.empty() ? 0.0 : height / static_cast<double>(node.readings.size()));
+    }
+    law.residual_sd_db = std::sqrt(fit.residuals.squaredNorm() / static_cast<double>(fit.residuals.size()));
+    return law;
+  }
+}
 
 std::vector<MaximumAnalysis> where_is_the_maximum(const Calibration& c, const Survey& survey, const MaximumOptions& mo) {
   std::vector<MaximumAnalysis> out;
@@ -37,9 +80,7 @@ std::vector<MaximumAnalysis> where_is_the_maximum(const Calibration& c, const Su
     RegressionProblem pr = node_problem(node, lo);
     pr.X.conservativeResize(Eigen::NoChange, 3);
     for (std::size_t k = 0; k < node.readings.size(); ++k) {
-      const Vec3 d = node.readings[k].position - node.position;
-      const double d3 = std::max(d.norm(), lo.min_distance_m), dh = std::max(d.head<2>().norm(), 0.05);
-      pr.X(static_cast<Eigen::Index>(k), 2) = 10.0 * std::log10(std::min(1.0, dh / d3));
+      pr.X(static_cast<Eigen::Index>(k), 2) = pattern_regressor(node.readings[k].position - node.position);
     }
     CorrelatedFitOptions co;
     co.semivariogram = c.options.semivariogram;

@@ -38,11 +38,19 @@ std::string radio_block_yaml(const Calibration& c, const RadioBlockOptions& o) {
     << "  frequency_hz: " << o.frequency_hz << "\n"
     << "  path_loss:\n"
     << "    model: log_distance\n"
-    << "    exponent: " << num(c.pooled.exponent.value) << "  # [" << num(c.pooled.exponent.interval.lo, 3) << ", "
-    << num(c.pooled.exponent.interval.hi, 3) << "]\n"
-    << "    reference_distance_m: " << num(law.reference_distance_m) << "\n"
+    << "    exponent: ";
+  if (o.pattern)
+    y << num(o.pattern->exponent) << "  # pooled law with an elevation pattern per node (plain law: "
+      << num(c.pooled.exponent.value) << ")\n";
+  else
+    y << num(c.pooled.exponent.value) << "  # [" << num(c.pooled.exponent.interval.lo, 3) << ", "
+      << num(c.pooled.exponent.interval.hi, 3) << "]\n";
+  y << "    reference_distance_m: " << num(law.reference_distance_m) << "\n"
     << "    reference_loss_db: " << num(l0) << "  # Friis at d0\n";
-  if (o.dimensions == 2 && o.mean_height_m > 0.0) {
+  if (o.pattern) {
+    y << "    near_field: continued\n"
+      << "    min_distance_m: " << num(law.min_distance_m, 3) << "  # the fit's d_min; the nodes' heights are explicit\n";
+  } else if (o.dimensions == 2 && o.mean_height_m > 0.0) {
     y << "    near_field: continued\n"
       << "    min_distance_m: " << num(std::clamp(o.mean_height_m, law.min_distance_m, law.reference_distance_m), 3)
       << "  # mean node-to-reading height, for the 2-D world's horizontal distances\n";
@@ -61,8 +69,15 @@ std::string radio_block_yaml(const Calibration& c, const RadioBlockOptions& o) {
     const auto& p0 = c.pooled.p0_dbm[i];
     y << "  - {name: " << n.name << ", position: [" << num(n.position.x()) << ", " << num(n.position.y());
     if (o.dimensions == 3) y << ", " << num(n.position.z());
-    y << "], tx_power_dbm: " << num(p0.value + l0, 3) << "}  # P0 " << num(p0.value, 2) << " dBm ["
-      << num(p0.interval.lo, 2) << ", " << num(p0.interval.hi, 2) << "]";
+    if (o.pattern) {
+      y << "], tx_power_dbm: " << num(o.pattern->p0_dbm[i] + l0, 3);
+      if (o.dimensions == 2) y << ", height_m: " << num(o.pattern->height_m[i], 3);
+      y << ", antenna: {elevation_exponent: " << num(o.pattern->q[i], 3) << "}}  # P0 " << num(o.pattern->p0_dbm[i], 2)
+        << " dBm; plain law P0 " << num(p0.value, 2) << " dBm [" << num(p0.interval.lo, 2) << ", " << num(p0.interval.hi, 2) << "]";
+    } else {
+      y << "], tx_power_dbm: " << num(p0.value + l0, 3) << "}  # P0 " << num(p0.value, 2) << " dBm ["
+        << num(p0.interval.lo, 2) << ", " << num(p0.interval.hi, 2) << "]";
+    }
     if (o.dimensions == 2) y << ", z " << num(n.position.z());
     y << "\n";
   }

@@ -2,6 +2,7 @@
 
 #include "rftaxis/experiment/field_survey.hpp"
 
+#include <cmath>
 #include <fstream>
 #include <iostream>
 #include <set>
@@ -226,6 +227,18 @@ void read_nodes(const MapReader& top, Scenario& s) {
     }
     n.tx_power_dbm = nr.number("tx_power_dbm", 20.0);
     nr.check("tx_power_dbm", n.tx_power_dbm >= -50.0 && n.tx_power_dbm <= 60.0, "must be in [-50, 60] dBm");
+    if (nr.has("height_m")) {
+      nr.check("height_m", s.world.dimensions == 2, "only in a 2-D world: a 3-D world gives the height as position's z");
+      n.height_m = nr.number("height_m");
+      nr.check("height_m", std::abs(n.height_m) <= 100.0, "must be in [-100, 100] m");
+    }
+    if (nr.has("antenna")) {
+      const MapReader a = nr.map("antenna");
+      n.antenna.exponent = a.number("elevation_exponent");
+      a.check("elevation_exponent", n.antenna.exponent >= 0.0 && n.antenna.exponent <= 50.0,
+              "must be in [0, 50] (cos^q of the elevation; 0: isotropic)");
+      a.finish();
+    }
     nr.finish();
     s.channel.nodes.push_back(n);
     s.node_position_at.push_back(nr.location("position"));

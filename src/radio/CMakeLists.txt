@@ -1,4 +1,4 @@
-rftaxis_module(radio SOURCES path_loss.cpp walls.cpp shadowing.cpp fading.cpp channel.cpp measurement.cpp kriging.cpp measured_field.cpp
+rftaxis_module(radio SOURCES path_loss.cpp antenna.cpp walls.cpp shadowing.cpp fading.cpp channel.cpp measurement.cpp kriging.cpp measured_field.cpp
   DEPS core PRIVATE_LIBS nanoflann::nanoflann)
 # The vectorised field kernels call std::sqrt; errno is never read, and without -fno-math-errno GCC
 # keeps a branch to set it, which stops the loops from vectorising. Results are unchanged

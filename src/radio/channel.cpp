@@ -23,6 +23,14 @@ void ChannelSpec::validate() const {
     if (!names.insert(n.name).second) throw Error("node name: duplicate '" + n.name + "'");
     if (!n.position.allFinite()) throw Error("node '" + n.name + "' position: must be finite");
     if (!std::isfinite(n.tx_power_dbm)) throw Error("node '" + n.name + "' tx_power_dbm: must be finite");
+    if (!std::isfinite(n.height_m)) throw Error("node '" + n.name + "' height_m: must be finite");
+    if (dimensions == 3 && n.height_m != 0.0)
+      throw Error("node '" + n.name + "' height_m: a 3D world gives the height in position's z");
+    try {
+      n.antenna.validate();
+    } catch (const Error& e) {
+      throw Error("node '" + n.name + "' antenna " + e.what());
+    }
   }
   if (measured.size() > nodes.size()) throw Error("measured: more fields than nodes");
 }
@@ -59,7 +67,12 @@ std::optional<std::size_t> Channel::find_node(const std::string& name) const {
 }
 
 double Channel::path_loss_db(std::size_t node, const Vec3& x) const {
-  return radio::path_loss_db(path_loss_, (x - nodes_[node].position).norm());
+  return radio::path_loss_db(path_loss_, (x - nodes_[node].antenna_position()).norm());
+}
+
+double Channel::antenna_gain_db(std::size_t node, const Vec3& x) const {
+  const Node& n = nodes_[node];
+  return n.antenna.gain_db(x - n.antenna_position());
 }
 
 double Channel::wall_loss_db(std::size_t node, const Vec3& x) const {
@@ -74,8 +87,10 @@ double Channel::fading_db(std::size_t node, const Vec3& x) const { return fading
 
 double Channel::mean_dbm(std::size_t node, const Vec3& x) const {
   if (const MeasuredField* m = measured(node)) return m->mean_dbm(x);
-  return nodes_[node].tx_power_dbm - path_loss_db(node, x) - wall_loss_db(node, x) +
-         shadowing_db(node, x);
+  const double level_dbm = nodes_[node].tx_power_dbm - path_loss_db(node, x) - wall_loss_db(node, x) +
+                           shadowing_db(node, x);
+  // An isotropic antenna adds nothing: skip it, so that such a field is bit for bit the same as before.
+  return nodes_[node].antenna.isotropic() ? level_dbm : level_dbm + antenna_gain_db(node, x);
 }
 
 double Channel::received_dbm(std::size_t node, const Vec3& x) const {

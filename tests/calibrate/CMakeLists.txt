@@ -1,1 +1,1 @@
-rftaxis_test(calibrate_test SOURCES fits_test.cpp coverage_test.cpp flat_test.cpp LIBS rftaxis::calibrate rftaxis::experiment)
+rftaxis_test(calibrate_test SOURCES fits_test.cpp coverage_test.cpp flat_test.cpp pattern_test.cpp LIBS rftaxis::calibrate rftaxis::experiment)

@@ -45,6 +45,25 @@ struct MaximumOptions {
   double elevation_bin_deg = 5.0;
 };
 
+/// 10 log10(cos psi) for a reading at `offset` = reading - node: the regressor of q, the same gain as
+/// the radio model's radio::ElevationPattern with q = 1 (so a fitted q means the same thing there).
+double pattern_regressor(const Vec3& offset);
+
+/// The pooled law with an elevation pattern per node: what the synthetic radio model needs to put
+/// the maximum where the survey saw it (radio/antenna.hpp):
+///   RSSI = P0_node - 10 n log10(d / d0) + 10 q_node log10(cos psi),
+/// one exponent n shared by every node, P0 and q per node, by OLS. q is bounded below by 0 (the
+/// model's isotropic antenna): a node whose q comes out negative is refitted isotropic. Point
+/// estimates; the intervals of q are where_is_the_maximum's, per node.
+struct PatternLaw {
+  double exponent = 2.0;            ///< shared n
+  std::vector<double> p0_dbm;       ///< per node (survey order), at d0
+  std::vector<double> q;            ///< per node, >= 0
+  std::vector<double> height_m;     ///< per node: node z - mean reading z
+  double residual_sd_db = 0.0;
+};
+PatternLaw fit_pattern_law(const Survey& survey, const LawOptions& options);
+
 /// One analysis per node of `calibration` (its options: d0, d_min, confidence, bootstrap, seed).
 std::vector<MaximumAnalysis> where_is_the_maximum(const Calibration& calibration, const Survey& survey,
                                                   const MaximumOptions& options = {});

@@ -10,9 +10,15 @@
 // distances: near_field `continued` with min_distance_m = the mean height between node and
 // reading (at most d0) stands in for the height offset, so the law does not peak sharper at the
 // node than the survey saw.
+// With `pattern` (a survey whose nodes sit above or below the readings: calibrate/maximum.hpp) the
+// block is the pooled law with an elevation pattern instead: its shared n, each node's P0 and its
+// antenna's elevation_exponent q, and in a 2-D world each node's height_m above the readings' plane
+// (the radio then uses the 3-D distance, so near_field continued keeps the fit's d_min). The
+// shadowing and nugget stay those of the plain pooled fit's residuals.
 #include <string>
 
 #include "rftaxis/calibrate/calibration.hpp"
+#include "rftaxis/calibrate/maximum.hpp"
 
 namespace rftaxis::calibrate {
 
@@ -21,6 +27,7 @@ struct RadioBlockOptions {
   double frequency_hz = 2.4e9;  ///< radio.frequency_hz (for L0)
   double mean_height_m = 0.0;   ///< mean |z_node - z_reading| (2-D worlds; see above)
   double min_rssi_dbm = -95.0;  ///< the weakest reading: sensitivity_dbm is set 1 dB below it
+  const PatternLaw* pattern = nullptr;  ///< the law with an elevation pattern (see above), or none
 };
 
 std::string radio_block_yaml(const Calibration& calibration, const RadioBlockOptions& options);

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "rftaxis/core/vec.hpp"
+#include "rftaxis/radio/antenna.hpp"
 #include "rftaxis/radio/fading.hpp"
 #include "rftaxis/radio/measured_field.hpp"
 #include "rftaxis/radio/path_loss.hpp"
@@ -23,6 +24,13 @@ struct Node {
   std::string name;
   Vec3 position = Vec3::Zero();  ///< [m]; z = 0 in a 2D world.
   double tx_power_dbm = 20.0;
+  /// 2D world: the antenna's height above the receiver's antenna plane [m] (an anchor on a wall
+  /// above a ground robot's tag); the radio sees the node at position + height_m z, the task and
+  /// its scoring at `position`. Must be 0 in a 3D world, where position.z() says it.
+  double height_m = 0.0;
+  ElevationPattern antenna{};  ///< isotropic unless a pattern is given (radio/antenna.hpp)
+  /// Where the radio sees the antenna: position + height_m z.
+  Vec3 antenna_position() const { return position + Vec3(0.0, 0.0, height_m); }
 };
 
 /// Everything needed to draw a channel; plain data, as read from a scenario.
@@ -54,10 +62,12 @@ class Channel {
   const WallMap& walls() const { return walls_; }
 
   double path_loss_db(std::size_t node, const Vec3& x) const;  ///< Distance-dependent loss only.
+  /// The node antenna's gain towards x [dB]: 0 for an isotropic antenna (radio/antenna.hpp).
+  double antenna_gain_db(std::size_t node, const Vec3& x) const;
   double wall_loss_db(std::size_t node, const Vec3& x) const;
   double shadowing_db(std::size_t node, const Vec3& x) const;
   double fading_db(std::size_t node, const Vec3& x) const;
-  /// Large-scale received power [dBm]: path loss, walls, shadowing; no small-scale fading. For a
+  /// Large-scale received power [dBm]: path loss, antenna, walls, shadowing; no small-scale fading. For a
   /// node with a measured field, that field's mean instead (radio/measured_field.hpp).
   double mean_dbm(std::size_t node, const Vec3& x) const;
   /// The node's measured field, or null.
