@@ -17,6 +17,15 @@ option(RFTAXIS_FUZZ "Build libFuzzer targets (needs clang)" OFF)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(RFTAXIS_ROSCPP QUIET roscpp)
 option(RFTAXIS_ROS "Build the ROS 1 nodes (apps/ros) and their tests" ${RFTAXIS_ROSCPP_FOUND})
+# The Python package (python/, docs/python.md): on by default where Python 3 + numpy + pybind11 are found.
+include(cmake/rftaxis_python.cmake)
+# Off under the sanitizers: an ASan-built extension cannot be loaded into a plain python3.
+if(RFTAXIS_PYTHON_FOUND AND NOT RFTAXIS_SANITIZE)
+  set(_python_default ON)
+else()
+  set(_python_default OFF)
+endif()
+option(RFTAXIS_PYTHON "Build the Python bindings (python/) and their tests" ${_python_default})
 
 include(GNUInstallDirs)
 include(cmake/rftaxis_module.cmake)
@@ -55,6 +64,12 @@ get_property(_modules GLOBAL PROPERTY RFTAXIS_MODULES)
 target_link_libraries(rftaxis INTERFACE ${_modules})
 
 add_subdirectory(apps/rftaxis)
+if(RFTAXIS_PYTHON)
+  if(NOT RFTAXIS_PYTHON_FOUND)
+    message(FATAL_ERROR "RFTAXIS_PYTHON=ON needs Python 3 with numpy and headers, and pybind11 (scripts/install-deps.sh)")
+  endif()
+  add_subdirectory(python)
+endif()
 
 if(RFTAXIS_BUILD_TESTS)
   enable_testing()

@@ -11,3 +11,9 @@ add_executable(rftaxis_bench_survey ${CMAKE_CURRENT_SOURCE_DIR}/survey_bench.cpp
 target_link_libraries(rftaxis_bench_survey PRIVATE rftaxis::experiment benchmark::benchmark benchmark::benchmark_main)
 target_compile_definitions(rftaxis_bench_survey PRIVATE RFTAXIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 rftaxis_warnings(rftaxis_bench_survey)
+
+# A scenario's field over a list of points: the baseline of the Python binding's throughput
+# (bench/scenario_field_bench.cpp, bench/python_field_bench.py; docs/python.md).
+add_executable(rftaxis_bench_scenario_field ${CMAKE_CURRENT_SOURCE_DIR}/scenario_field_bench.cpp)
+target_link_libraries(rftaxis_bench_scenario_field PRIVATE rftaxis::experiment benchmark::benchmark)
+rftaxis_warnings(rftaxis_bench_scenario_field)

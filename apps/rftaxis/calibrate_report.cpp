@@ -10,45 +10,6 @@
 namespace rftaxis::cli {
 namespace {
 
-nlohmann::json interval_json(const calibrate::Interval& i) { return {finite_or_null(i.lo), finite_or_null(i.hi)}; }
-
-nlohmann::json estimate_json(const calibrate::Estimate& e) {
-  return {{"value", e.value},
-          {"interval", interval_json(e.interval)},
-          {"normal", interval_json(e.normal)},
-          {"path_blocks", interval_json(e.path_blocks)},
-          {"ols_iid", interval_json(e.ols_iid)}};
-}
-
-nlohmann::json spatial_json(const calibrate::SpatialSummary& s) {
-  const auto& m = s.model;
-  nlohmann::json bins = nlohmann::json::array();
-  for (const auto& b : s.semivariogram) bins.push_back({{"lag_m", b.lag_m}, {"gamma_db2", b.gamma_db2}, {"pairs", b.pairs}});
-  const auto& r = s.residuals;
-  const auto& raw = s.variogram.model;
-  return {{"shadowing_sigma_db", m.sigma_db()},
-          {"correlation_m", m.range_m},
-          {"nugget_sd_db", m.nugget_sd_db()},
-          {"variogram_fit",
-           {{"raw", {{"shadowing_sigma_db", raw.sigma_db()}, {"correlation_m", raw.range_m}, {"nugget_sd_db", raw.nugget_sd_db()}}},
-            {"converged", s.variogram.converged},
-            {"lm_status", s.variogram.lm_status},
-            {"rms_relative_error", s.variogram.rms_relative_error},
-            {"message", s.variogram.message}}},
-          {"effective_readings", s.effective_readings},
-          {"semivariogram", bins},
-          {"residuals",
-           {{"count", r.count},
-            {"mean_db", r.mean_db},
-            {"sd_db", r.sd_db},
-            {"robust_sd_db", r.mad_sd_db},
-            {"skewness", r.skewness},
-            {"excess_kurtosis", r.excess_kurtosis},
-            {"jarque_bera", r.jarque_bera},
-            {"anderson_darling", r.anderson_darling},
-            {"quantiles_db", {{"p01", r.p01_db}, {"p05", r.p05_db}, {"p50", r.p50_db}, {"p95", r.p95_db}, {"p99", r.p99_db}}}}}};
-}
-
 std::string fmt(double v, const char* f = "%.2f") {
   if (!std::isfinite(v)) return "inf";
   char b[64];
@@ -66,65 +27,6 @@ std::string interval_text(const calibrate::Interval& i, const char* f) {
 }
 
 }  // namespace
-
-nlohmann::json calibration_json(const calibrate::Calibration& c) {
-  const auto& o = c.options;
-  nlohmann::json j;
-  j["survey"] = {{"source", c.source}, {"readings", c.readings}, {"stops", c.stops}, {"path_length_m", c.path_length_m}};
-  j["options"] = {{"reference_distance_m", o.law.reference_distance_m},
-                  {"min_distance_m", o.law.min_distance_m},
-                  {"bin_width_m", o.semivariogram.bin_width_m},
-                  {"max_lag_m", o.semivariogram.max_lag_m},
-                  {"confidence", o.confidence},
-                  {"bootstrap_resamples", o.bootstrap_resamples},
-                  {"block_resamples", o.block_resamples},
-                  {"seed", o.seed}};
-  j["intervals"] = {{"interval", "parametric bootstrap-t under the fitted covariance (the one to read)"},
-                    {"normal", "estimate +- z sd, sandwich covariance under the fitted variogram"},
-                    {"path_blocks", "moving-block bootstrap along the survey path (percentile)"},
-                    {"ols_iid", "ordinary least squares, independent readings (far too narrow)"}};
-  nlohmann::json nodes = nlohmann::json::array();
-  for (const auto& n : c.nodes) {
-    nodes.push_back({{"name", n.name},
-                     {"position", {n.position.x(), n.position.y(), n.position.z()}},
-                     {"readings", n.readings},
-                     {"sites", n.sites},
-                     {"distance_m", {{"min", n.min_distance_m}, {"max", n.max_distance_m}}},
-                     {"p0_dbm", estimate_json(n.p0_dbm)},
-                     {"exponent", estimate_json(n.exponent)},
-                     {"spatial", spatial_json(n.spatial)},
-                     {"block_m", n.block_m},
-                     {"blocks", n.blocks},
-                     {"bootstrap_used", n.bootstrap_used}});
-  }
-  j["nodes"] = nodes;
-  nlohmann::json p0 = nlohmann::json::array(), per_node = nlohmann::json::array();
-  for (std::size_t i = 0; i < c.nodes.size(); ++i) {
-    p0.push_back({{"name", c.nodes[i].name}, {"p0_dbm", estimate_json(c.pooled.p0_dbm[i])}});
-    per_node.push_back({{"name", c.nodes[i].name}, {"spatial", spatial_json(c.pooled.nodes[i])}});
-  }
-  j["pooled"] = {{"exponent", estimate_json(c.pooled.exponent)},
-                 {"p0", p0},
-                 {"nodes", per_node},
-                 {"spatial", spatial_json(c.pooled.pooled)},
-                 {"block_m", c.pooled.block_m},
-                 {"bootstrap_used", c.pooled.bootstrap_used}};
-  return j;
-}
-
-nlohmann::json held_out_json(const std::vector<calibrate::HeldOutRow>& rows) {
-  nlohmann::json a = nlohmann::json::array();
-  for (const auto& r : rows)
-    a.push_back({{"node", r.node},
-                 {"readings", r.readings},
-                 {"law", {{"rmse_db", r.law_rmse_db}, {"median_abs_db", r.law_median_abs_db}}},
-                 {"law_kriging", {{"rmse_db", r.kriged_rmse_db}, {"median_abs_db", r.kriged_median_abs_db}}},
-                 {"law_global_kriging", r.global_rmse_db < 0 ? nlohmann::json(nullptr)
-                                                           : nlohmann::json{{"rmse_db", r.global_rmse_db}, {"median_abs_db", r.global_median_abs_db}}},
-                 {"mean_posterior_sd_db", r.mean_posterior_sd_db},
-                 {"z_sd", r.z_sd}});
-  return a;
-}
 
 void print_calibration_table(std::ostream& out, const calibrate::Calibration& c) {
   const int pct = static_cast<int>(std::lround(100 * c.options.confidence));
@@ -175,26 +77,6 @@ void print_held_out_table(std::ostream& out, const std::vector<calibrate::HeldOu
     if (global) out << fmt(r.global_rmse_db) << " | " << fmt(r.global_median_abs_db) << " | ";
     out << fmt(r.mean_posterior_sd_db) << " | " << fmt(r.z_sd) << " |\n";
   }
-}
-
-nlohmann::json maximum_json(const std::vector<calibrate::MaximumAnalysis>& rows) {
-  nlohmann::json a = nlohmann::json::array();
-  for (const auto& r : rows) {
-    nlohmann::json bins = nlohmann::json::array();
-    for (const auto& b : r.by_elevation)
-      bins.push_back({{"elevation_deg", b.elevation_deg}, {"mean_residual_db", b.mean_residual_db}, {"readings", b.readings}});
-    a.push_back({{"node", r.node},
-                 {"top_readings", r.top_readings},
-                 {"top_distance_m", {{"min", r.top_distance_min_m}, {"median", r.top_distance_median_m}, {"max", r.top_distance_max_m}}},
-                 {"closest_pass_m", r.closest_pass_m},
-                 {"height_m", r.height_m},
-                 {"with_pattern", {{"p0_dbm", estimate_json(r.p0_dbm)}, {"exponent", estimate_json(r.exponent)}, {"q", estimate_json(r.pattern_q)}}},
-                 {"ring_radius_m", r.ring_radius_m},
-                 {"ring_radius_interval_m", interval_json(r.ring_radius_interval)},
-                 {"residual_sd_db", {{"law", r.law_residual_sd_db}, {"law_with_pattern", r.pattern_residual_sd_db}}},
-                 {"residual_by_elevation", bins}});
-  }
-  return a;
 }
 
 void print_maximum_table(std::ostream& out, const std::vector<calibrate::MaximumAnalysis>& rows) {

@@ -1,5 +1,6 @@
 #pragma once
-// Output of `rftaxis calibrate`: the JSON report, the Markdown tables, the figures.
+// Output of `rftaxis calibrate`: the Markdown tables and the figures (the JSON report is the
+// library's: experiment/calibration_run.hpp).
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -13,13 +14,9 @@
 
 namespace rftaxis::cli {
 
-nlohmann::json calibration_json(const calibrate::Calibration& c);
-nlohmann::json held_out_json(const std::vector<calibrate::HeldOutRow>& rows);
-
 /// Per-node and pooled table (Markdown).
 void print_calibration_table(std::ostream& out, const calibrate::Calibration& c);
 void print_held_out_table(std::ostream& out, const std::vector<calibrate::HeldOutRow>& rows);
-nlohmann::json maximum_json(const std::vector<calibrate::MaximumAnalysis>& rows);
 void print_maximum_table(std::ostream& out, const std::vector<calibrate::MaximumAnalysis>& rows);
 /// elevation.png: the plain law's mean residual by elevation angle, per node, with 10 q log10(cos psi).
 void render_elevation_figure(const std::vector<calibrate::MaximumAnalysis>& rows, const std::filesystem::path& dir);

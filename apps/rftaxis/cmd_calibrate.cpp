@@ -12,11 +12,8 @@
 
 #include "calibrate_report.hpp"
 #include "commands.hpp"
-#include "rftaxis/calibrate/calibration.hpp"
-#include "rftaxis/calibrate/held_out.hpp"
-#include "rftaxis/calibrate/maximum.hpp"
-#include "rftaxis/calibrate/radio_block.hpp"
 #include "rftaxis/core/error.hpp"
+#include "rftaxis/experiment/calibration_run.hpp"
 #include "rftaxis/io/survey_csv.hpp"
 #include "scenario_options.hpp"
 
@@ -60,71 +57,32 @@ io::NodePosition parse_node_arg(const std::string& text) {
 }
 
 int run_calibrate(const CalibrateOptions& o) {
-  const io::SurveyCsv csv = io::read_survey_csv(o.survey);
-  std::optional<experiment::Scenario> scenario;
-  if (!o.scenario.file.empty()) scenario = o.scenario.load();
-  // Node positions: --node first, then --nodes, then the scenario's nodes. A node given a position
-  // explicitly (--node, --nodes) must have readings; a scenario may name nodes the survey lacks.
-  std::vector<io::NodePosition> positions;
-  std::vector<std::string> sources;
-  auto add = [&](const io::NodePosition& p, const std::string& source) {
-    for (const auto& q : positions)
-      if (q.name == p.name) return;
-    positions.push_back(p);
-    sources.push_back(source);
-  };
-  for (const auto& a : o.node_args) add(parse_node_arg(a), "--node");
-  if (!o.nodes_file.empty())
-    for (const auto& p : io::read_node_positions_csv(o.nodes_file)) add(p, o.nodes_file);
-  if (scenario)
-    for (const auto& n : scenario->channel.nodes) add({n.name, n.position, 0}, scenario->source);
-  std::vector<io::NodePosition> used;
-  std::string positions_source = sources.empty() ? "--node" : sources.front();
-  for (const auto& name : csv.nodes)
-    for (const auto& p : positions)
-      if (p.name == name) used.push_back(p);
-  for (std::size_t i = 0; i < positions.size(); ++i)
-    if (sources[i] != (scenario ? scenario->source : "") &&
-        std::find(csv.nodes.begin(), csv.nodes.end(), positions[i].name) == csv.nodes.end())
-      throw ConfigError(sources[i], positions[i].line, "node", "node '" + positions[i].name + "' has no readings in " + csv.file);
-  if (scenario)
-    for (const auto& r : csv.rows)
-      if (!scenario->world.contains(scenario->world.dimensions == 3 ? r.position : Vec3(r.position.x(), r.position.y(), 0.0)))
-        throw ConfigError(csv.file, r.line, "x_m", "reading outside world.bounds of " + scenario->source);
-  const calibrate::Survey survey = calibrate::make_survey(csv, used, positions_source, o.min_readings);
-  std::cerr << "calibrate: " << survey.readings() << " readings of " << survey.nodes.size() << " nodes at " << survey.stops
-            << " stops (" << csv.skipped_empty_rssi << " empty rssi_dbm cells skipped)\n";
-  const calibrate::Calibration c = calibrate::calibrate(survey, o.fit);
+  experiment::CalibrationRequest request;
+  request.survey = o.survey;
+  for (const auto& a : o.node_args) request.nodes.push_back(parse_node_arg(a));
+  request.nodes_file = o.nodes_file;
+  if (!o.scenario.file.empty()) request.scenario = o.scenario.load();
+  request.test = o.test;
+  request.fit = o.fit;
+  request.min_readings = o.min_readings;
+  request.neighbours = o.neighbours;
+  request.global_kriging = o.global;
+  request.maximum = o.maximum;
+  const experiment::CalibrationRun run = experiment::run_calibration(request);
+  const calibrate::Calibration& c = run.calibration;
+  const calibrate::Survey& survey = run.survey;
+  const auto& held = run.held_out;
+  const auto& maxima = run.maxima;
+  const nlohmann::json& j = run.report;
+  const std::optional<experiment::Scenario>& scenario = request.scenario;
+  std::cerr << "calibrate: " << survey.readings() << " readings of " << survey.nodes.size() << " nodes at "
+            << survey.stops << " stops (" << run.skipped_empty_rssi << " empty rssi_dbm cells skipped)\n";
 
   const std::filesystem::path dir(o.out);
   std::filesystem::create_directories(dir);
-  nlohmann::json j = calibration_json(c);
-  j["survey"]["skipped_empty_rssi"] = csv.skipped_empty_rssi;
-  calibrate::RadioBlockOptions rb;
-  rb.dimensions = scenario ? scenario->world.dimensions : 2;
-  rb.frequency_hz = scenario ? scenario->channel.frequency_hz : 2.4e9;
-  double height = 0.0, weakest = 0.0;
-  std::size_t count = 0;
-  for (const auto& n : survey.nodes)
-    for (const auto& r : n.readings) height += std::abs(n.position.z() - r.position.z()), ++count, weakest = std::min(weakest, r.rssi_dbm);
-  rb.mean_height_m = count ? height / static_cast<double>(count) : 0.0;
-  rb.min_rssi_dbm = weakest;
   {
     std::ofstream y(dir / "radio.yaml");
-    y << calibrate::radio_block_yaml(c, rb);
-  }
-  std::vector<calibrate::HeldOutRow> held;
-  if (!o.test.empty()) {
-    const calibrate::Survey test = calibrate::make_survey(io::read_survey_csv(o.test), used, positions_source, 1);
-    radio::KrigingOptions ko;
-    ko.neighbours = o.neighbours;
-    held = calibrate::held_out_prediction(c, survey, test, ko, o.global);
-    j["held_out"] = {{"source", o.test}, {"neighbours", o.neighbours}, {"nodes", held_out_json(held)}};
-  }
-  std::vector<calibrate::MaximumAnalysis> maxima;
-  if (o.maximum) {
-    maxima = calibrate::where_is_the_maximum(c, survey);
-    j["maximum"] = maximum_json(maxima);
+    y << run.radio_yaml;
   }
   {
     std::ofstream jf(dir / "calibration.json");
@@ -139,7 +97,8 @@ int run_calibrate(const CalibrateOptions& o) {
   } else {
     print_calibration_table(std::cout, c);
     if (!maxima.empty()) {
-      std::cout << "\n## Where is the maximum? (strongest 1 % of the readings; law with an elevation pattern cos^q)\n\n";
+      std::cout
+          << "\n## Where is the maximum? (strongest 1 % of the readings; law with an elevation pattern cos^q)\n\n";
       print_maximum_table(std::cout, maxima);
     }
     if (!held.empty()) {
