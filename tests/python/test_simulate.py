@@ -2,6 +2,7 @@
 
 import csv
 import math
+import sys
 import threading
 import time
 
@@ -58,17 +59,20 @@ def test_episode_columns_equal_the_episodes_csv(cli, open_space, tmp_path):
     assert cols["success"].dtype == bool and cols["packets"].dtype == np.int64 and cols["time_s"].dtype == np.float64
 
 
-def test_episodes_frame_choice(open_space):
+def test_episodes_without_pandas_are_a_dict_of_arrays(open_space, monkeypatch):
+    """What a fresh Debian gets: install-deps.sh does not install pandas."""
+    monkeypatch.setitem(sys.modules, "pandas", None)  # import pandas -> ImportError
+    s = rftaxis.Scenario.load(open_space)
+    cols = rftaxis.simulate(s, runs=2).episodes
+    assert isinstance(cols, dict) and all(isinstance(v, np.ndarray) and len(v) == 2 for v in cols.values())
+    with pytest.raises(ImportError, match="pandas"):
+        rftaxis.simulate(s, runs=2, frame=True)
+
+
+def test_episodes_with_pandas_are_a_dataframe(open_space):
+    pd = pytest.importorskip("pandas")  # optional: not installed by install-deps.sh
     s = rftaxis.Scenario.load(open_space)
     as_dict = rftaxis.simulate(s, runs=2, frame=False).episodes
-    assert isinstance(as_dict, dict)
-    try:
-        import pandas as pd
-    except ImportError:
-        assert isinstance(rftaxis.simulate(s, runs=2).episodes, dict)  # the default without pandas
-        with pytest.raises(ImportError, match="pandas"):
-            rftaxis.simulate(s, runs=2, frame=True)
-        return
     df = rftaxis.simulate(s, runs=2).episodes
     assert isinstance(df, pd.DataFrame) and list(df.columns) == list(as_dict) and len(df) == 2
     assert np.array_equal(df["final_error_m"].to_numpy(), as_dict["final_error_m"])
