@@ -93,9 +93,16 @@ struct PyField {
   std::uint64_t seed = 0, episode = 0;
 };
 
-/// points: (N, 2|3) float64, C-contiguous -> (N, nodes) mean or received power [dBm]. In a 2-D
-/// world z is ignored (0), as `field --points` reads x,y[,z].
-py::array_t<double> evaluate(const PyField& f, const py::object& points_in, bool received) {
+std::string shape_text(const py::array& a) {
+  std::string shape = "(";
+  for (py::ssize_t i = 0; i < a.ndim(); ++i) shape += (i ? ", " : "") + std::to_string(a.shape(i));
+  return shape + (a.ndim() == 1 ? ",)" : ")");
+}
+
+/// The points argument as an (N, 2|3) float64 C-contiguous array, or ValueError saying what is
+/// wrong. A numpy array is used as it is (never copied behind the caller's back); anything else
+/// (a list) is converted.
+py::array checked_points(const py::object& points_in, int dimensions) {
   py::array points;
   if (py::isinstance<py::array>(points_in)) {
     points = points_in.cast<py::array>();
@@ -106,23 +113,28 @@ py::array_t<double> evaluate(const PyField& f, const py::object& points_in, bool
     points = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(points_in);
     if (!points) throw py::value_error("points: expected an (N, 2) or (N, 3) array of float64");
   }
-  std::string shape = "(";
-  for (py::ssize_t i = 0; i < points.ndim(); ++i) shape += (i ? ", " : "") + std::to_string(points.shape(i));
-  shape += points.ndim() == 1 ? ",)" : ")";
   if (points.ndim() != 2 || (points.shape(1) != 2 && points.shape(1) != 3))
-    throw py::value_error("points: expected shape (N, 2) or (N, 3) (x, y[, z] in m), got " + shape);
-  if (f.dimensions == 3 && points.shape(1) != 3)
-    throw py::value_error("points: a 3-D world needs (N, 3) points (x, y, z), got " + shape);
+    throw py::value_error("points: expected shape (N, 2) or (N, 3) (x, y[, z] in m), got " + shape_text(points));
+  if (dimensions == 3 && points.shape(1) != 3)
+    throw py::value_error("points: a 3-D world needs (N, 3) points (x, y, z), got " + shape_text(points));
   if (!(points.flags() & py::array::c_style))
     throw py::value_error(
         "points: array is not C-contiguous (a slice or transpose?); pass np.ascontiguousarray(points)");
+  return points;
+}
+
+/// points -> (N, nodes) mean or received power [dBm], the loop of experiment::survey (what
+/// `field --points` writes); in a 2-D world z is ignored (0), as `field --points` reads x,y[,z].
+/// Runs without the GIL; a non-finite row is a ValueError.
+py::array_t<double> evaluate(const PyField& f, const py::object& points_in, bool received) {
+  const py::array points = checked_points(points_in, f.dimensions);
   const auto n = static_cast<std::size_t>(points.shape(0));
   const auto cols = static_cast<std::size_t>(points.shape(1));
   const std::size_t nodes = f.channel->node_count();
   py::array_t<double> out({static_cast<py::ssize_t>(n), static_cast<py::ssize_t>(nodes)});
   const auto* in = static_cast<const double*>(points.data());
   double* o = out.mutable_data();
-  std::size_t bad = n;
+  std::size_t bad = n;  // first non-finite row
   {
     py::gil_scoped_release release;
     for (std::size_t i = 0; i < n * cols && bad == n; ++i)
