@@ -47,3 +47,16 @@ def test_bad_input_raises_config_error(surveys, tmp_path):
     assert str(e.value) == f"{bad}:3: y_m: not a number: 'x'"
     with pytest.raises(rftaxis.Error, match="confidence"):
         rftaxis.calibrate(survey, nodes_file=surveys / "kolakowski_flat_anchors.csv", confidence=1.5)
+
+
+def test_with_a_scenario_equals_calibrate_scenario(cli, source_dir, surveys, tmp_path):
+    """A scenario's nodes fill in positions, its world sets the radio block's dimensions and frequency."""
+    survey, anchors = surveys / "kolakowski_flat_test.csv", surveys / "kolakowski_flat_anchors.csv"
+    flat = source_dir / "examples" / "flat.yaml"
+    out = tmp_path / "cal"
+    want = cli.json("calibrate", survey, "--nodes", anchors, "--scenario", flat, "--bootstrap", 50, "--no-maximum",
+                    "--no-figures", "--json", "--out", out)
+    got = rftaxis.calibrate(survey, nodes_file=anchors, scenario=rftaxis.Scenario.load(flat), bootstrap=50,
+                            maximum=False)
+    assert got.report == want
+    assert got.radio_yaml == (out / "radio.yaml").read_text()

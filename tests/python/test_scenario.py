@@ -93,3 +93,13 @@ def test_override_value_types_are_written_as_yaml(open_space):
         s.with_overrides({"seed": object()})
     with pytest.raises(TypeError):
         s.with_overrides("seed=1")  # a str is not a list of overrides
+
+
+def test_from_yaml_reads_relative_files_from_the_source_folder(source_dir):
+    flat = source_dir / "examples" / "flat.yaml"  # world.map: a relative path to a map_server map
+    text = flat.read_text()
+    s = rftaxis.Scenario.from_yaml(text, source=str(flat))
+    assert s.to_yaml() == rftaxis.Scenario.load(flat).to_yaml()
+    with pytest.raises(rftaxis.ConfigError) as e:
+        rftaxis.Scenario.from_yaml(text)  # "<python>": no folder to read the map from
+    assert e.value.key == "world.map" and "cannot open map file" in e.value.reason
