@@ -3,6 +3,7 @@
 // `rftaxis simulate --json` prints; per-episode columns are those of `simulate --episodes`.
 #include <pybind11/stl.h>
 
+#include <chrono>
 #include <optional>
 
 #include "bindings.hpp"
@@ -96,6 +97,23 @@ py::dict trace_dict(const experiment::Scenario& s, const experiment::Trace& t, c
   return d;
 }
 
+/// Ctrl-C in a notebook or shell stops a long simulate: a few times a second the consumer thread
+/// takes the GIL and lets Python run its signal handlers; KeyboardInterrupt then propagates out of
+/// run_monte_carlo, which stops its workers (a consumer callback that throws).
+class InterruptCheck {
+ public:
+  void poll() {
+    const auto now = std::chrono::steady_clock::now();
+    if (now - last_ < std::chrono::milliseconds(200)) return;
+    last_ = now;
+    py::gil_scoped_acquire gil;
+    if (PyErr_CheckSignals() != 0) throw py::error_already_set();
+  }
+
+ private:
+  std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
+};
+
 }  // namespace
 
 void bind_simulate(py::module_& m) {
@@ -109,7 +127,11 @@ void bind_simulate(py::module_& m) {
         mc.seed = seed.value_or(s.spec->seed);
         mc.threads = static_cast<int>(threads);
         std::vector<EpisodeResult> results;
-        mc.on_result = [&](const EpisodeResult& r) { results.push_back(r); };  // on this thread, no GIL needed
+        InterruptCheck interrupt;
+        mc.on_result = [&](const EpisodeResult& r) {  // on this thread, in index order, without the GIL
+          results.push_back(r);
+          interrupt.poll();
+        };
         experiment::MonteCarloSummary summary;
         {
           py::gil_scoped_release release;

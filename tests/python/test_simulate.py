@@ -127,6 +127,23 @@ def test_gil_released_during_simulate(open_space):
     assert inside, f"no heartbeat during a {end - start:.2f} s simulate call: the GIL was held"
 
 
+def test_keyboard_interrupt_stops_simulate(open_space):
+    """Ctrl-C (here: _thread.interrupt_main, which raises SIGINT's flag) stops a run that would take
+    minutes, within about a second, with KeyboardInterrupt."""
+    import _thread
+
+    s = rftaxis.Scenario.load(open_space)
+    timer = threading.Timer(0.3, _thread.interrupt_main)
+    start = time.monotonic()
+    timer.start()
+    with pytest.raises(KeyboardInterrupt):
+        rftaxis.simulate(s, runs=1_000_000, threads=2, frame=False)
+    timer.join()
+    assert time.monotonic() - start < 30.0
+    # and the module still works afterwards
+    assert rftaxis.simulate(s, runs=1, frame=False).summary["runs"] == 1
+
+
 def read_trajectory(path):
     rows = list(csv.DictReader(open(path)))
     return {kind: [r for r in rows if r["kind"] == kind] for kind in ("move", "iterate", "sample", "optimum", "estimate")}
