@@ -14,5 +14,6 @@ rftaxis_module(optim
     stochastic_approximation.cpp
     chemotaxis.cpp
     plane_fit.cpp
+    sliding_plane_fit.cpp
     test_problems.cpp
   DEPS core)

@@ -26,8 +26,10 @@ SimulatedRobot::SimulatedRobot(const radio::Channel& channel, const radio::Measu
   platform_.validate();
   truth_.position = start;
   if (platform_.dimensions == 2) truth_.position.z() = 0.0;
-  if (floor.dimensions() != platform_.dimensions) throw Error("SimulatedRobot: the floor plan's dimension is not the robot's");
-  if (!floor.free(truth_.position)) throw Error("SimulatedRobot: the start is inside an obstacle (or within the robot's radius of one)");
+  if (floor.dimensions() != platform_.dimensions)
+    throw Error("SimulatedRobot: the floor plan's dimension is not the robot's");
+  if (!floor.free(truth_.position))
+    throw Error("SimulatedRobot: the start is inside an obstacle (or within the robot's radius of one)");
   // Each node starts transmitting at a random phase of its packet period.
   const double period = receiver_.packet_interval_s();
   for (std::size_t i = 0; i < channel.node_count(); ++i) next_packet_s_.push_back(sensor_rng_.uniform() * period);
@@ -83,19 +85,27 @@ void SimulatedRobot::hold(double duration_s) {
 }
 
 namespace {
+// The path at time t, linear between the knots around it: the first knot i with t <= time_i and
+// the one before. Queries are nearly always for the last control step (packets just heard), so
+// the knot is sought backward from the newest, a few steps, then by bisection: O(1) amortised,
+// O(log n) at worst. The knot found is the one a forward scan finds (times never decrease), so
+// the result is bit-identical with it.
 template <class Path, class Get>
 Vec3 interpolate(const Path& path, double t, Get get) {
   if (t <= path.front().time_s) return get(path.front());
-  for (std::size_t i = 1; i < path.size(); ++i) {
-    if (t <= path[i].time_s) {
-      const auto& a = path[i - 1];
-      const auto& b = path[i];
-      const double span = b.time_s - a.time_s;
-      const double w = span > 0 ? (t - a.time_s) / span : 1.0;
-      return Vec3(get(a) + w * (get(b) - get(a)));
-    }
+  if (!(t <= path.back().time_s)) return get(path.back());
+  std::size_t i = path.size() - 1;  // path[i].time_s >= t; path[0].time_s < t
+  for (int steps = 0; steps < 8 && i > 1 && path[i - 1].time_s >= t; ++steps) --i;
+  if (i > 1 && path[i - 1].time_s >= t) {
+    i = static_cast<std::size_t>(std::partition_point(path.begin() + 1, path.begin() + static_cast<std::ptrdiff_t>(i),
+                                                      [t](const auto& k) { return k.time_s < t; }) -
+                                 path.begin());
   }
-  return get(path.back());
+  const auto& a = path[i - 1];
+  const auto& b = path[i];
+  const double span = b.time_s - a.time_s;
+  const double w = span > 0 ? (t - a.time_s) / span : 1.0;
+  return Vec3(get(a) + w * (get(b) - get(a)));
 }
 }  // namespace
 

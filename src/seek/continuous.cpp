@@ -9,8 +9,10 @@
 #include <optional>
 
 #include "rftaxis/core/error.hpp"
+#include "rftaxis/core/sliding_buffer.hpp"
 #include "rftaxis/core/units.hpp"
 #include "rftaxis/optim/plane_fit.hpp"
+#include "rftaxis/optim/sliding_plane_fit.hpp"
 
 namespace rftaxis::seek {
 
@@ -41,8 +43,17 @@ void ContinuousOptions::validate() const {
 namespace {
 
 // An orthonormal basis of the directions perpendicular to unit vector h (p - 1 vectors).
-std::vector<VecN> perpendiculars(const VecN& h) {
-  std::vector<VecN> out;
+struct Perpendiculars {
+  std::array<VecN, 2> v;
+  int count = 0;
+  const VecN& front() const { return v[0]; }
+  const VecN& operator[](int i) const { return v[static_cast<std::size_t>(i)]; }
+  int size() const { return count; }
+  void push_back(const VecN& n) { v[static_cast<std::size_t>(count++)] = n; }
+};
+
+Perpendiculars perpendiculars(const VecN& h) {
+  Perpendiculars out;
   if (h.size() == 2) {
     VecN n(2);
     n << -h.y(), h.x();
@@ -85,9 +96,11 @@ VecN random_unit(int p, Rng& rng) {
   return v / std::sqrt(norm2);
 }
 
-struct WindowSample {
+// A sample remembered for the peak check and the escape, with the path driven when it was heard.
+struct HistorySample {
   double path_m;
-  optim::PlaneSample sample;
+  VecN position;
+  double value;
 };
 
 // A candidate peak the check looked at.
@@ -98,7 +111,7 @@ struct Peak {
 
 // The direction of an escape leg from `from`: of 16 random directions, the one whose end point is
 // farthest from every position in the remembered path (toward where the robot has not been).
-VecN escape_direction(const std::deque<WindowSample>& history, const VecN& from, double leg_m, Rng& rng) {
+VecN escape_direction(const SlidingBuffer<HistorySample>& history, const VecN& from, double leg_m, Rng& rng) {
   const int p = static_cast<int>(from.size());
   VecN best;
   double best_score = -1.0;
@@ -106,8 +119,7 @@ VecN escape_direction(const std::deque<WindowSample>& history, const VecN& from,
     const VecN d = random_unit(p, rng);
     const VecN end = from + leg_m * d;
     double nearest = std::numeric_limits<double>::infinity();
-    for (std::size_t j = 0; j < history.size(); j += 8)
-      nearest = std::min(nearest, (history[j].sample.position - end).norm());
+    for (std::size_t j = 0; j < history.size(); j += 8) nearest = std::min(nearest, (history[j].position - end).norm());
     if (nearest > best_score) best_score = nearest, best = d;
   }
   return best;
@@ -224,10 +236,10 @@ class ContinuousTaxis {
   const std::function<void(const VecN&)>& on_position_;
   const std::function<void(const robot::RssiReading&, const VecN&)>& on_reading_;
   void report_readings() const;  // to on_reading_, for traces
-  const int p_;             // dimensions
-  const double ascend_;     // +1 maximise, -1 minimise
-  const bool check_peaks_;  // min_prominence_db > 0
-  const bool remember_;     // keep the last history_m of samples (peak check, peak fit)
+  const int p_;                  // dimensions
+  const double ascend_;          // +1 maximise, -1 minimise
+  const bool check_peaks_;       // min_prominence_db > 0
+  const bool remember_;          // keep the last history_m of samples (peak check, peak fit)
 
   // This step's scale c_k = max((k+1)^-alpha_c, min_scale), from k at the step's start.
   double speed_mps_ = 0.0, amplitude_m_ = 0.0, period_m_ = 0.0, window_m_ = 0.0;
@@ -242,9 +254,10 @@ class ContinuousTaxis {
 
   // What was heard.
   std::vector<robot::RssiReading> readings_;
-  std::vector<optim::Observation> obs_;
-  std::deque<WindowSample> window_;            // the last window_m_ of path: the plane fit's samples
-  std::deque<WindowSample> history_;           // the last history_m (when remember_)
+  optim::SlidingPlaneFit window_;              // the last window_m_ of path: the plane fit's samples
+  SlidingBuffer<double> window_path_;          // the path driven when each of them was heard
+  optim::PlaneFit fit_;                        // the window's last fit (storage reused)
+  SlidingBuffer<HistorySample> history_;       // the last history_m (when remember_)
   std::deque<std::pair<double, VecN>> trail_;  // (path, position) of the last window (no arrival: the estimate)
 
   // Passes over the optimum.
@@ -261,21 +274,21 @@ class ContinuousTaxis {
   std::vector<Peak> rejected_;
 
   // Boundary following.
-  VecN preferred_;          // the heading when it met the obstacle
-  VecN wall_normal_;        // of the last contact (x-y, unit)
-  double side_ = 1.0;       // follows along side_ * perp(normal)
-  VecN hit_point_;          // where it met the obstacle
+  VecN preferred_;     // the heading when it met the obstacle
+  VecN wall_normal_;   // of the last contact (x-y, unit)
+  double side_ = 1.0;  // follows along side_ * perp(normal)
+  VecN hit_point_;     // where it met the obstacle
   double follow_from_path_ = 0.0;
-  bool left_hit_ = false;   // has been 1 m away from hit_point_ since
+  bool left_hit_ = false;  // has been 1 m away from hit_point_ since
   struct Hit {
     VecN at;
     double side;
     int count;
   };
   std::vector<Hit> hits_;
-  VecN last_normal_;           // of the last contact
-  int stalled_ = 0;            // consecutive steps that moved under a fifth of their command
-  double commanded_m_ = 0.0;   // path commanded (bounds the run even when pressed against a wall)
+  VecN last_normal_;          // of the last contact
+  int stalled_ = 0;           // consecutive steps that moved under a fifth of their command
+  double commanded_m_ = 0.0;  // path commanded (bounds the run even when pressed against a wall)
 
   ContinuousResult out_;
 };
@@ -296,6 +309,7 @@ ContinuousTaxis::ContinuousTaxis(const Objective& objective, const ContinuousOpt
       check_peaks_(options.min_prominence_db > 0.0),
       remember_(check_peaks_ || options.fit_peak),
       heading_(random_unit(p_, rng)),
+      window_(p_),
       last_pass_position_(VecN::Zero(p_)) {
   out_.prominence_db = std::numeric_limits<double>::quiet_NaN();
 }
@@ -407,19 +421,18 @@ void ContinuousTaxis::hear() {
   readings_.clear();
   source_.poll(drive_.now_s(), readings_);
   report_readings();
-  obs_.clear();
-  append_observations(
-      objective_, readings_, 0, 1.0 / o_.packet_rate_hz,
-      [this](double t) { return Eigen::VectorXd(drive_.odometry_at(t)); }, obs_);
-  for (auto& ob : obs_) {
-    if (remember_) history_.push_back({path_, {ob.offset, ob.value}});
-    window_.push_back({path_, {std::move(ob.offset), ob.value}});
-  }
-  out_.packets_used += static_cast<long>(obs_.size());
+  for_each_observation(objective_, readings_, 1.0 / o_.packet_rate_hz, [this](double t, double value) {
+    const VecN at = drive_.odometry_at(t);
+    if (remember_) history_.push_back({path_, at, value});
+    window_.push_back(at, value);
+    window_path_.push_back(path_);
+    ++out_.packets_used;
+  });
 }
 
 void ContinuousTaxis::update_window() {
-  while (!window_.empty() && window_.front().path_m < path_ - window_m_) window_.pop_front();
+  while (!window_path_.empty() && window_path_.front() < path_ - window_m_)
+    window_.pop_front(), window_path_.pop_front();
   while (!history_.empty() && history_.front().path_m < path_ - o_.history_m) history_.pop_front();
   trail_.emplace_back(path_, here_);
   while (!trail_.empty() && trail_.front().first < path_ - window_m_) trail_.pop_front();
@@ -536,13 +549,9 @@ bool ContinuousTaxis::orbit() {
 // Fit a plane to the window and turn toward its gradient at the bounded rate (no usable fit: hold
 // the heading). While seeking, the fit also says whether the robot has passed the optimum.
 void ContinuousTaxis::fit_and_steer() {
-  std::vector<optim::PlaneSample> samples;
-  samples.reserve(window_.size());
-  for (const auto& w : window_) samples.push_back(w.sample);
-  const auto fit = optim::fit_plane(samples);
-  if (!fit || !fit->gradient.allFinite() || !(fit->gradient.norm() > 0.0)) return;
-  const VecN desired = ascend_ * fit->gradient / fit->gradient.norm();
-  if (mode_ == Mode::kSeek) count_passes(*fit);
+  if (!window_.fit_into(fit_) || !fit_.gradient.allFinite() || !(fit_.gradient.norm() > 0.0)) return;
+  const VecN desired = ascend_ * fit_.gradient / fit_.gradient.norm();
+  if (mode_ == Mode::kSeek) count_passes(fit_);
   heading_ = turn_toward(heading_, desired, o_.max_turn_rate_radps * o_.control_period_s);
 }
 
@@ -552,7 +561,7 @@ void ContinuousTaxis::count_passes(const optim::PlaneFit& fit) {
   const double along = ascend_ * fit.gradient.dot(heading_);
   // The fit's covariance treats packets as independent; along a ground path the fading is
   // correlated over ~lambda/2, so only about path/(lambda/2) of them are: inflate the s.e.
-  const double window_path = window_.back().path_m - window_.front().path_m;
+  const double window_path = window_path_.back() - window_path_.front();
   const double independent = std::max(1.0, window_path / o_.decorrelation_m);
   const double inflation = std::sqrt(std::max(1.0, static_cast<double>(window_.size()) / independent));
   const double se_along = inflation * std::sqrt(std::max(0.0, heading_.dot(fit.covariance * heading_)));
@@ -662,7 +671,7 @@ void ContinuousTaxis::escape_from(const VecN& from) {
 std::vector<optim::PlaneSample> ContinuousTaxis::heard_samples() const {
   std::vector<optim::PlaneSample> heard;
   heard.reserve(history_.size());
-  for (const auto& h : history_) heard.push_back(h.sample);
+  for (const auto& h : history_) heard.push_back({h.position, h.value});
   return heard;
 }
 

@@ -2,11 +2,13 @@
 
 #include <Eigen/Cholesky>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <vector>
 
 #include "rftaxis/core/error.hpp"
+#include "rftaxis/radio/fast_math.hpp"
 
 namespace rftaxis::seek {
 
@@ -17,66 +19,115 @@ struct Sample {
   double value;
 };
 
+// Fixed capacity (p <= 3: at most 5 unknowns c, n, b), so no solve allocates.
+constexpr int kMaxUnknowns = 2 + kMaxSpatialDim;
+using Small = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor, kMaxUnknowns, kMaxUnknowns>;
+using SmallVector = Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, kMaxUnknowns, 1>;
+
 struct Trial {
   double cost = std::numeric_limits<double>::infinity();
-  Eigen::VectorXd beta;  // c, n, b...
+  SmallVector beta;  // c, n, b...
 };
+
+// The samples as columns (offsets per axis, values, weights), padded with weight-0 samples at the
+// origin to a multiple of four for the lane sums; `log` is the log-distance column's scratch.
+struct Columns {
+  int p = 0;
+  std::size_t padded = 0;
+  std::array<std::vector<double>, kMaxSpatialDim> x;  // axes beyond p: zeros
+  std::vector<double> value, weight, log;
+};
+
+Columns columns_of(const std::vector<Sample>& s, int p) {
+  Columns c;
+  c.p = p;
+  c.padded = (s.size() + 3) / 4 * 4;
+  for (auto& axis : c.x) axis.assign(c.padded, 0.0);
+  c.value.assign(c.padded, 0.0);
+  c.weight.assign(c.padded, 0.0);
+  c.log.assign(c.padded, 0.0);
+  for (std::size_t j = 0; j < s.size(); ++j) {
+    for (int i = 0; i < p; ++i) c.x[static_cast<std::size_t>(i)][j] = s[j].offset[i];
+    c.value[j] = s[j].value;
+  }
+  return c;
+}
+
+// L_j = -5 log10(|x_j - q|^2 + s^2), element-wise (vectorised; fast_ln is within 1 ulp of ln).
+RFTAXIS_SIMD_CLONES
+void log_column(const double* x, const double* y, const double* z, std::size_t n, double qx, double qy, double qz,
+                double core2, double* out) {
+  constexpr double kMinusFiveOverLn10 = -2.17147240951625913825;  // -5 / ln 10
+  for (std::size_t j = 0; j < n; ++j) {
+    const double dx = x[j] - qx, dy = y[j] - qy, dz = z[j] - qz;
+    out[j] = kMinusFiveOverLn10 * radio::fast_ln(dx * dx + dy * dy + dz * dz + core2);
+  }
+}
+
+// sum w L^2, sum w L y, sum w L and sum w L x_i in four lanes each (n a multiple of 4).
+RFTAXIS_SIMD_CLONES
+void log_sums(const double* l, const double* w, const double* v, const double* x, const double* y, const double* z,
+              std::size_t n, double* out) {
+  radio::Lanes4 ll = {0, 0, 0, 0}, ly = ll, l0 = ll, lx = ll, lyy = ll, lz = ll;
+  for (std::size_t b = 0; b < n; b += 4) {
+    radio::Lanes4 lb, wb, vb, xb, yb, zb;
+    radio::load4(lb, l + b), radio::load4(wb, w + b), radio::load4(vb, v + b);
+    radio::load4(xb, x + b), radio::load4(yb, y + b), radio::load4(zb, z + b);
+    const radio::Lanes4 wl = wb * lb;
+    ll += wl * lb, ly += wl * vb, l0 += wl, lx += wl * xb, lyy += wl * yb, lz += wl * zb;
+  }
+  out[0] = radio::combine4(ll), out[1] = radio::combine4(ly), out[2] = radio::combine4(l0);
+  out[3] = radio::combine4(lx), out[4] = radio::combine4(lyy), out[5] = radio::combine4(lz);
+}
 
 // The normal equations of (c, n, b) for fixed weights: every entry but those of the log-distance
 // column L_j = -5 log10(|x_j - q|^2 + s^2) is independent of q and s, so they are summed once.
 struct Normal {
-  Eigen::MatrixXd fixed;  // sum w z z' and, in its last column, sum w z y, z = (1, x - x0)
-  double yy = 0.0;        // sum w y^2
+  Small fixed;      // sum w z z' and, in its last column, sum w z y, z = (1, x - x0)
+  double yy = 0.0;  // sum w y^2
 };
 
 Normal fixed_part(const std::vector<Sample>& s, const std::vector<double>& w) {
   const int p = static_cast<int>(s.front().offset.size());
   Normal n;
-  n.fixed = Eigen::MatrixXd::Zero(p + 1, p + 2);
-  Eigen::VectorXd z(p + 1);
+  n.fixed = Small::Zero(p + 1, p + 2);
+  SmallVector z(p + 1);
   for (std::size_t j = 0; j < s.size(); ++j) {
     z[0] = 1.0;
     z.tail(p) = s[j].offset;
-    n.fixed.leftCols(p + 1) += w[j] * z * z.transpose();
-    n.fixed.col(p + 1) += w[j] * s[j].value * z;
+    for (int a = 0; a <= p; ++a) {
+      for (int b = 0; b <= p; ++b) n.fixed(a, b) += w[j] * z[a] * z[b];
+      n.fixed(a, p + 1) += w[j] * s[j].value * z[a];
+    }
     n.yy += w[j] * s[j].value * s[j].value;
   }
   return n;
 }
 
 // Weighted LS for beta = (c, n, b) with q and the core s fixed; cost = sum w r^2.
-Trial solve_at(const std::vector<Sample>& s, const std::vector<double>& w, const Normal& fixed, const VecN& q,
-               double core_m) {
-  const double core2 = core_m * core_m;
+Trial solve_at(Columns& c, const Normal& fixed, const VecN& q, double core_m) {
   const int p = static_cast<int>(q.size());
   const int m = 2 + p;
-  double ll = 0.0, ly = 0.0;
-  Eigen::VectorXd lz = Eigen::VectorXd::Zero(p + 1);
-  for (std::size_t j = 0; j < s.size(); ++j) {
-    double r2 = 0.0;
-    for (int i = 0; i < p; ++i) r2 += (s[j].offset[i] - q[i]) * (s[j].offset[i] - q[i]);
-    const double l = -5.0 * std::log10(r2 + core2);
-    const double wl = w[j] * l;
-    ll += wl * l;
-    ly += wl * s[j].value;
-    lz[0] += wl;
-    for (int i = 0; i < p; ++i) lz[1 + i] += wl * s[j].offset[i];
-  }
+  log_column(c.x[0].data(), c.x[1].data(), c.x[2].data(), c.padded, q[0], p > 1 ? q[1] : 0.0, p > 2 ? q[2] : 0.0,
+             core_m * core_m, c.log.data());
+  double sums[6];
+  log_sums(c.log.data(), c.weight.data(), c.value.data(), c.x[0].data(), c.x[1].data(), c.x[2].data(), c.padded, sums);
+  const double ll = sums[0], ly = sums[1];
   // Order (c, n, b): rows/cols 0 and 2.. from `fixed`, 1 the log column.
-  Eigen::MatrixXd ata(m, m);
-  Eigen::VectorXd aty(m);
+  Small ata(m, m);
+  SmallVector aty(m);
   ata(0, 0) = fixed.fixed(0, 0);
-  ata(0, 1) = ata(1, 0) = lz[0];
+  ata(0, 1) = ata(1, 0) = sums[2];
   ata(1, 1) = ll;
   aty[0] = fixed.fixed(0, p + 1);
   aty[1] = ly;
   for (int i = 0; i < p; ++i) {
     ata(0, 2 + i) = ata(2 + i, 0) = fixed.fixed(0, 1 + i);
-    ata(1, 2 + i) = ata(2 + i, 1) = lz[1 + i];
+    ata(1, 2 + i) = ata(2 + i, 1) = sums[3 + i];
     for (int k = 0; k < p; ++k) ata(2 + i, 2 + k) = fixed.fixed(1 + i, 1 + k);
     aty[2 + i] = fixed.fixed(1 + i, p + 1);
   }
-  const Eigen::LDLT<Eigen::MatrixXd> ldlt(ata);
+  const Eigen::LDLT<Small> ldlt(ata);
   Trial t;
   if (ldlt.info() != Eigen::Success || !ldlt.isPositive()) return t;
   t.beta = ldlt.solve(aty);
@@ -85,7 +136,7 @@ Trial solve_at(const std::vector<Sample>& s, const std::vector<double>& w, const
   return t;
 }
 
-double residual(const Sample& s, const VecN& q, const Eigen::VectorXd& beta, double core_m) {
+double residual(const Sample& s, const VecN& q, const SmallVector& beta, double core_m) {
   const int p = static_cast<int>(q.size());
   double model = beta[0] - beta[1] * 5.0 * std::log10((s.offset - q).squaredNorm() + core_m * core_m);
   for (int i = 0; i < p; ++i) model += beta[2 + i] * s.offset[i];
@@ -93,15 +144,15 @@ double residual(const Sample& s, const VecN& q, const Eigen::VectorXd& beta, dou
 }
 
 // Best q on the grid {centre + step * i}, |i_k| <= half, |q| <= limit, for core s.
-VecN search(const std::vector<Sample>& s, const std::vector<double>& w, const Normal& fixed, const VecN& centre,
-            double step, int half, double limit, double core_m, Trial& best, VecN best_q) {
+VecN search(Columns& c, const Normal& fixed, const VecN& centre, double step, int half, double limit, double core_m,
+            Trial& best, VecN best_q) {
   const int p = static_cast<int>(centre.size());
   std::vector<int> idx(p, -half);
   for (;;) {
     VecN q = centre;
     for (int i = 0; i < p; ++i) q[i] += step * idx[i];
     if (q.norm() <= limit + 1e-12) {
-      const Trial t = solve_at(s, w, fixed, q, core_m);
+      const Trial t = solve_at(c, fixed, q, core_m);
       if (t.cost < best.cost) best = t, best_q = q;
     }
     int i = 0;
@@ -133,6 +184,7 @@ std::optional<PeakFit> fit_log_distance_peak(std::span<const optim::PlaneSample>
     near.swap(thinned);
   }
   std::vector<double> w(near.size(), 1.0);
+  Columns columns = columns_of(near, p);
   VecN q = VecN::Zero(p);
   Trial best;
   double scale = 0.0, core = o.core_radii_m.front();
@@ -141,15 +193,16 @@ std::optional<PeakFit> fit_log_distance_peak(std::span<const optim::PlaneSample>
     // around the best with its core.
     best = Trial{};
     const Normal fixed = fixed_part(near, w);
+    std::copy(w.begin(), w.end(), columns.weight.begin());
     const double coarse = 0.25;
     const int half = static_cast<int>(std::ceil(o.search_radius_m / coarse));
     for (const double s : o.core_radii_m) {
       const double before = best.cost;
-      q = search(near, w, fixed, VecN::Zero(p), coarse, half, o.search_radius_m, s, best, q);
+      q = search(columns, fixed, VecN::Zero(p), coarse, half, o.search_radius_m, s, best, q);
       if (best.cost < before) core = s;
     }
-    q = search(near, w, fixed, q, 0.05, 5, o.search_radius_m, core, best, q);
-    q = search(near, w, fixed, q, 0.01, 5, o.search_radius_m, core, best, q);
+    q = search(columns, fixed, q, 0.05, 5, o.search_radius_m, core, best, q);
+    q = search(columns, fixed, q, 0.01, 5, o.search_radius_m, core, best, q);
     if (!std::isfinite(best.cost)) return std::nullopt;
     std::vector<double> r(near.size());
     for (std::size_t j = 0; j < near.size(); ++j) r[j] = std::abs(residual(near[j], q, best.beta, core));

@@ -9,4 +9,5 @@ rftaxis_test(optim_test
     chemotaxis_bump_test.cpp
     spall_quartic_test.cpp
     plane_fit_test.cpp
+    sliding_plane_fit_test.cpp
   LIBS rftaxis::optim rftaxis::experiment)

@@ -41,6 +41,10 @@ double combine(const Objective& objective, double f_a_dbm, double f_b_dbm);
 template <class OffsetAt>
 void append_observations(const Objective& objective, std::span<const robot::RssiReading> readings, int leg,
                          double max_pair_gap_s, OffsetAt offset_at, std::vector<optim::Observation>& out);
+/// The same observations as (time, value) to `emit(t, value)`, without storing them.
+template <class Emit>
+void for_each_observation(const Objective& objective, std::span<const robot::RssiReading> readings,
+                          double max_pair_gap_s, Emit emit);
 
 /// The objective on the large-scale field (path loss, walls, shadowing; no fading).
 double large_scale_value(const Objective& objective, const radio::Channel& channel, const Vec3& x);
@@ -65,16 +69,16 @@ struct Ascent {
   bool reached = false;     ///< it came within stop_within_m of the target
 };
 Ascent large_scale_ascent(const Objective& objective, const radio::Channel& channel, const Vec3& start,
-                          const world::FloorPlan& floor, const Vec3& target, double stop_within_m,
-                          double step_m = 0.05, double max_path_m = 300.0);
+                          const world::FloorPlan& floor, const Vec3& target, double stop_within_m, double step_m = 0.05,
+                          double max_path_m = 300.0);
 
-// ---- implementation of the template ----
-template <class OffsetAt>
-void append_observations(const Objective& objective, std::span<const robot::RssiReading> readings, int leg,
-                         double max_pair_gap_s, OffsetAt offset_at, std::vector<optim::Observation>& out) {
+// ---- implementation of the templates ----
+template <class Emit>
+void for_each_observation(const Objective& objective, std::span<const robot::RssiReading> readings,
+                          double max_pair_gap_s, Emit emit) {
   if (const auto* s = std::get_if<SeekObjective>(&objective)) {
     for (const auto& r : readings)
-      if (r.node == s->node) out.push_back({leg, offset_at(r.time_s), r.rssi_dbm});
+      if (r.node == s->node) emit(r.time_s, r.rssi_dbm);
     return;
   }
   const auto& b = std::get<BridgeObjective>(objective);
@@ -89,9 +93,16 @@ void append_observations(const Objective& objective, std::span<const robot::Rssi
     if (j + 1 < partners.size() && std::abs(partners[j + 1]->time_s - r.time_s) < std::abs(best->time_s - r.time_s))
       best = partners[j + 1];
     if (std::abs(best->time_s - r.time_s) > max_pair_gap_s) continue;
-    const double t = 0.5 * (r.time_s + best->time_s);
-    out.push_back({leg, offset_at(t), combine(objective, r.rssi_dbm, best->rssi_dbm)});
+    emit(0.5 * (r.time_s + best->time_s), combine(objective, r.rssi_dbm, best->rssi_dbm));
   }
+}
+
+template <class OffsetAt>
+void append_observations(const Objective& objective, std::span<const robot::RssiReading> readings, int leg,
+                         double max_pair_gap_s, OffsetAt offset_at, std::vector<optim::Observation>& out) {
+  for_each_observation(objective, readings, max_pair_gap_s, [&](double t, double value) {
+    out.push_back({leg, offset_at(t), value});
+  });
 }
 
 }  // namespace rftaxis::seek
