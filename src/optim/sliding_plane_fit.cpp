@@ -79,25 +79,35 @@ void weight_deficit(const double* const* x, const double* y, const double* abs_r
 }
 
 // The element of rank k (0-based, as std::nth_element puts at k) of v, given a guess [lo, hi] of
-// where it lies: one branch-free pass counts the elements below lo and gathers those in [lo, hi];
-// when rank k falls among the gathered ones only they are selected from, otherwise all of v. The
-// same value either way (an order statistic does not depend on how it is found).
+// where it lies: a pass the compiler vectorises counts the elements below lo and inside; when rank
+// k falls inside, only those few are gathered and selected from, otherwise all of v. The same
+// value either way (an order statistic does not depend on how it is found).
 double select_rank(const std::vector<double>& v, std::size_t k, double lo, double hi, std::vector<double>& scratch) {
   const std::size_t n = v.size();
-  std::size_t below = 0, inside = 0;
-  for (std::size_t j = 0; j < n; ++j) {
-    const double x = v[j];
-    below += static_cast<std::size_t>(x < lo);
-    scratch[inside] = x;
-    inside += static_cast<std::size_t>(x >= lo && x <= hi);
+  // Two lanes: a comparison gives -1 (true) or 0 per lane.
+  using Counts2 = long __attribute__((vector_size(16)));
+  const Lanes2 lo2 = {lo, lo}, hi2 = {hi, hi};
+  Counts2 below2 = {0, 0}, not_above2 = {0, 0};
+  const std::size_t whole = n / 2 * 2;
+  for (std::size_t j = 0; j < whole; j += 2) {
+    Lanes2 x;
+    load2(x, v.data() + j);
+    below2 -= x < lo2;
+    not_above2 -= x <= hi2;
   }
-  if (below <= k && k < below + inside) {
-    const auto at = scratch.begin() + static_cast<std::ptrdiff_t>(k - below);
+  long below = below2[0] + below2[1], not_above = not_above2[0] + not_above2[1];
+  for (std::size_t j = whole; j < n; ++j) below += v[j] < lo ? 1 : 0, not_above += v[j] <= hi ? 1 : 0;
+  const auto rank = static_cast<long>(k);
+  if (below <= rank && rank < not_above) {
+    std::size_t inside = 0;
+    for (std::size_t j = 0; j < n; ++j)
+      if (v[j] >= lo && v[j] <= hi) scratch[inside++] = v[j];
+    const auto at = scratch.begin() + (rank - below);
     std::nth_element(scratch.begin(), at, scratch.begin() + static_cast<std::ptrdiff_t>(inside));
     return *at;
   }
   std::copy(v.begin(), v.end(), scratch.begin());
-  const auto at = scratch.begin() + static_cast<std::ptrdiff_t>(k);
+  const auto at = scratch.begin() + rank;
   std::nth_element(scratch.begin(), at, scratch.end());
   return *at;
 }
@@ -225,9 +235,9 @@ bool SlidingPlaneFit::fit_into(PlaneFit& out) {
     std::array<double, kMaxSpatialDim> g{};
     for (int i = 0; i < p; ++i) g[i] = beta[1 + i];
     absolute_residuals(x0, x1, x2, y, count, beta[0], g, centroid, abs_residuals_.data());
-    // robust_scale: 1.4826 times the median, sought first within 6 % of this pass's last one.
+    // robust_scale: 1.4826 times the median, sought first within 3 % of this pass's last one.
     double& guess = median_guess_[static_cast<std::size_t>(it)];
-    const double median = select_rank(abs_residuals_, count / 2, 0.94 * guess, 1.06 * guess, select_);
+    const double median = select_rank(abs_residuals_, count / 2, 0.97 * guess, 1.03 * guess, select_);
     guess = median;
     scale = 1.4826 * median;
     if (it == options_.robust_iterations || scale <= 0.0) break;
