@@ -1,9 +1,11 @@
+#include "rftaxis/robot/simulated_robot.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <vector>
 
 #include "rftaxis/core/error.hpp"
-#include "rftaxis/robot/simulated_robot.hpp"
 
 namespace rftaxis::robot {
 namespace {
@@ -36,7 +38,8 @@ TEST(SimulatedRobot, MotorNoiseVarianceGrowsWithDistance) {
   const int n = 4000;
   double sum2 = 0;
   for (int i = 0; i < n; ++i) {
-    SimulatedRobot r(ch, m, ground(sigma), open_floor(), Vec3(5, 5, 0), derive_seed(1, static_cast<std::uint64_t>(i)), 2);
+    SimulatedRobot r(ch, m, ground(sigma), open_floor(), Vec3(5, 5, 0), derive_seed(1, static_cast<std::uint64_t>(i)),
+                     2);
     VecN d(2);
     d << length, 0.0;
     r.move_by(d);
@@ -177,6 +180,58 @@ TEST(SimulatedRobot, SlidingAlongAWallUnderMotorNoiseIsOneContact) {
     for (int i = 0; i < 40; ++i) step(Vec2(0.05, 0.0));
     EXPECT_EQ(r.truth().contacts, 2) << "seed " << seed;
     EXPECT_GT(r.truth().blocked_moves, 100);
+  }
+}
+
+// odometry_at / true_position_at search the knots backward from the newest, then by bisection
+// (issue 16): they must give the very bits of the forward scan they replaced, at any time
+// (before the start, on a knot, between knots, repeated knot times, after the end).
+TEST(SimulatedRobot, PathLookupsGiveTheBitsOfAForwardScan) {
+  const auto ch = radio::Channel::realize(one_node(), 1);
+  SimulatedRobot r(ch, radio::MeasurementSpec{}, ground(0.02), open_floor(), Vec3(10, 10, 0), 7, 8);
+  struct Knot {
+    double t;
+    Vec3 truth, odometry;
+  };
+  std::vector<Knot> knots{{0.0, r.truth().position, Vec3::Zero()}};
+  r.set_move_observer([&](double t, const Vec3& truth, const Vec3& odometry) {
+    knots.push_back({t, truth, odometry});
+  });
+  Rng rng(3);
+  for (int i = 0; i < 400; ++i) {
+    if (i % 37 == 0) {  // a hold, sometimes of zero length: repeated knot times
+      r.hold(i % 74 == 0 ? 0.0 : 0.3);
+      knots.push_back({r.now_s(), r.truth().position, to_vec3(r.odometry())});
+      continue;
+    }
+    VecN d(2);
+    const Vec3 to_centre = Vec3(10, 10, 0) - r.truth().position;
+    d << 0.05 * rng.normal() + 0.01 * to_centre.x(), 0.05 * rng.normal() + 0.01 * to_centre.y();
+    r.move_by(d);
+  }
+  auto scan = [&](double t, bool truth) {  // the forward scan of the code before issue 16
+    auto get = [&](const Knot& k) { return truth ? k.truth : k.odometry; };
+    if (t <= knots.front().t) return get(knots.front());
+    for (std::size_t i = 1; i < knots.size(); ++i) {
+      if (t <= knots[i].t) {
+        const double span = knots[i].t - knots[i - 1].t;
+        const double w = span > 0 ? (t - knots[i - 1].t) / span : 1.0;
+        return Vec3(get(knots[i - 1]) + w * (get(knots[i]) - get(knots[i - 1])));
+      }
+    }
+    return get(knots.back());
+  };
+  std::vector<double> times{-1.0, 0.0, r.now_s(), r.now_s() + 5.0};
+  for (const auto& k : knots) times.push_back(k.t);
+  for (int i = 0; i < 2000; ++i) times.push_back(r.now_s() * rng.uniform());
+  for (int i = 0; i < 200; ++i) times.push_back(r.now_s() - 0.5 * rng.uniform());  // the recent past
+  for (const double t : times) {
+    const Vec3 truth = r.true_position_at(t), expected_truth = scan(t, true);
+    const Vec3 odometry = to_vec3(r.odometry_at(t)), expected_odometry = scan(t, false);
+    for (int a = 0; a < 2; ++a) {
+      EXPECT_EQ(truth[a], expected_truth[a]) << "t = " << t;
+      EXPECT_EQ(odometry[a], expected_odometry[a]) << "t = " << t;
+    }
   }
 }
 
