@@ -17,6 +17,9 @@ option(RFTAXIS_FUZZ "Build libFuzzer targets (needs clang)" OFF)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(RFTAXIS_ROSCPP QUIET roscpp)
 option(RFTAXIS_ROS "Build the ROS 1 nodes (apps/ros) and their tests" ${RFTAXIS_ROSCPP_FOUND})
+# The MPI sweep driver (apps/mpi, docs/sweep.md): on by default where Debian's OpenMPI is installed.
+find_package(MPI QUIET COMPONENTS CXX)
+option(RFTAXIS_MPI "Build rftaxis_sweep_mpi (apps/mpi) and its tests" ${MPI_CXX_FOUND})
 
 include(GNUInstallDirs)
 include(cmake/rftaxis_module.cmake)
@@ -27,6 +30,7 @@ find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nanoflann REQUIRED)  # libnanoflann-dev: KD-tree neighbour queries (radio/kriging)
+find_package(OpenSSL REQUIRED COMPONENTS Crypto)  # libssl-dev: SHA-256 of sweep specs and journal lines
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(PCAP REQUIRED IMPORTED_TARGET libpcap)
 pkg_check_modules(PNG REQUIRED IMPORTED_TARGET libpng)
@@ -68,6 +72,10 @@ if(RFTAXIS_FUZZ)
 endif()
 if(RFTAXIS_ROS)
   add_subdirectory(apps/ros)
+endif()
+if(RFTAXIS_MPI)
+  find_package(MPI REQUIRED COMPONENTS CXX)
+  add_subdirectory(apps/mpi)
 endif()
 
 # Installation: headers, libraries, the CLI and a CMake package config.

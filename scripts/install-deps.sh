@@ -4,7 +4,7 @@
 set -euo pipefail
 packages=(build-essential cmake pkg-config libeigen3-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
           libgtest-dev libgmock-dev libbenchmark-dev gnuplot-nox libpcap-dev libpng-dev
-          libnanoflann-dev)
+          libnanoflann-dev libssl-dev)
 # ROS 1 (Debian's ros_comm 1.15) for apps/ros and its tests (docs/ros.md): roscpp and the messages the
 # nodes use, actionlib + move_base_msgs (~drive: move_base), librosbag-dev (the bag replay),
 # python3-gencpp (wifi_sensor messages), rosmaster, roslaunch and rosbag (the graph tests), rostopic.

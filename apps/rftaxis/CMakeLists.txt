@@ -1,7 +1,23 @@
+# The sweep's CLI side (options, final files, figures), shared with the MPI driver (apps/mpi).
+set(RFTAXIS_SWEEP_APP_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/sweep_app.cpp ${CMAKE_CURRENT_SOURCE_DIR}/simulate_output.cpp)
+add_library(rftaxis_sweep_app STATIC ${RFTAXIS_SWEEP_APP_SOURCES})
+target_include_directories(rftaxis_sweep_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(rftaxis_sweep_app PUBLIC rftaxis::rftaxis CLI11::CLI11 nlohmann_json::nlohmann_json yaml-cpp)
+rftaxis_warnings(rftaxis_sweep_app)
+# Provenance: the version and `git describe` of the tree, baked in at configure time (no network).
+execute_process(COMMAND git describe --always --dirty --tags WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                OUTPUT_VARIABLE RFTAXIS_GIT_DESCRIBE OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET RESULT_VARIABLE _git_rc)
+if(NOT _git_rc EQUAL 0 OR RFTAXIS_GIT_DESCRIBE STREQUAL "")
+  set(RFTAXIS_GIT_DESCRIBE "unknown")
+endif()
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/sweep_app.cpp PROPERTIES COMPILE_DEFINITIONS
+  "RFTAXIS_VERSION=\"${PROJECT_VERSION}\";RFTAXIS_GIT_DESCRIBE=\"${RFTAXIS_GIT_DESCRIBE}\"")
+
 file(GLOB RFTAXIS_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+list(REMOVE_ITEM RFTAXIS_CLI_SOURCES ${RFTAXIS_SWEEP_APP_SOURCES})
 add_executable(rftaxis_cli ${RFTAXIS_CLI_SOURCES})
 set_target_properties(rftaxis_cli PROPERTIES OUTPUT_NAME rftaxis)
-target_link_libraries(rftaxis_cli PRIVATE rftaxis::rftaxis CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(rftaxis_cli PRIVATE rftaxis_sweep_app rftaxis::rftaxis CLI11::CLI11 nlohmann_json::nlohmann_json)
 rftaxis_warnings(rftaxis_cli)
 install(TARGETS rftaxis_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 # `rftaxis bench` / `rftaxis paper` find their scenarios without --suite / --root from any working

@@ -1,2 +1,2 @@
-rftaxis_module(experiment SOURCES scenario.cpp survey_field.cpp field_survey.cpp default_scenario.cpp yaml_reader.cpp statistics.cpp sa_rate.cpp monte_carlo.cpp
-  DEPS core world radio io calibrate robot optim seek PRIVATE_LIBS yaml-cpp)
+rftaxis_module(experiment SOURCES scenario.cpp survey_field.cpp field_survey.cpp default_scenario.cpp yaml_reader.cpp statistics.cpp sa_rate.cpp monte_carlo.cpp sweep_spec.cpp sweep.cpp confidence.cpp
+  DEPS core world radio io calibrate robot optim seek PRIVATE_LIBS yaml-cpp OpenSSL::Crypto)

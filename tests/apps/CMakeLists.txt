@@ -8,3 +8,13 @@ add_test(NAME cli.one_world COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/one_world_t
 add_test(NAME cli.calibrate COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/calibrate_test.sh $<TARGET_FILE:rftaxis_cli>
                                      ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/calibrate_out)
 set_tests_properties(cli.calibrate PROPERTIES TIMEOUT 300)
+# Issue 16: rftaxis sweep (resume after SIGKILL, torn lines, bad specs, simulate's episodes).
+add_test(NAME cli.sweep COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sweep_test.sh $<TARGET_FILE:rftaxis_cli>
+                                 ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/sweep_out)
+set_tests_properties(cli.sweep PROPERTIES TIMEOUT 300)
+if(RFTAXIS_MPI)
+  add_test(NAME cli.sweep_mpi COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sweep_mpi_test.sh $<TARGET_FILE:rftaxis_sweep_mpi>
+                                       $<TARGET_FILE:rftaxis_cli> ${MPIEXEC_EXECUTABLE} ${PROJECT_SOURCE_DIR}
+                                       ${CMAKE_CURRENT_BINARY_DIR}/sweep_mpi_out)
+  set_tests_properties(cli.sweep_mpi PROPERTIES TIMEOUT 300)
+endif()

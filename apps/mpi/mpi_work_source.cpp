@@ -1,0 +1,60 @@
+#include "mpi_work_source.hpp"
+
+#include <chrono>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "rftaxis/core/error.hpp"
+
+namespace rftaxis::cli::mpi {
+
+std::optional<std::uint64_t> RemoteWorkSource::next() {
+  std::lock_guard lock(mutex_);
+  long long unit = -1;
+  MPI_Send(&unit, 1, MPI_LONG_LONG, 0, kRequest, MPI_COMM_WORLD);
+  MPI_Recv(&unit, 1, MPI_LONG_LONG, 0, kAssign, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+  if (unit < 0) return std::nullopt;
+  return static_cast<std::uint64_t>(unit);
+}
+
+void RemoteWorkSource::complete(std::uint64_t unit, const experiment::EpisodeResult& result) {
+  const std::string line = std::to_string(unit) + " " + experiment::encode_episode(result);
+  std::lock_guard lock(mutex_);
+  MPI_Send(line.data(), static_cast<int>(line.size()), MPI_CHAR, 0, kResult, MPI_COMM_WORLD);
+}
+
+void serve(experiment::SweepWorkSource& source, int remote_threads) {
+  int stopped = 0;
+  std::vector<char> buffer;
+  while (stopped < remote_threads) {
+    int flag = 0;
+    MPI_Status status;
+    MPI_Iprobe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &flag, &status);
+    if (!flag) {
+      // Poll gently: a blocking receive would spin a core that the episodes need.
+      std::this_thread::sleep_for(std::chrono::microseconds(200));
+      continue;
+    }
+    if (status.MPI_TAG == kRequest) {
+      long long unit = 0;
+      MPI_Recv(&unit, 1, MPI_LONG_LONG, status.MPI_SOURCE, kRequest, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+      const auto next = source.next();
+      unit = next ? static_cast<long long>(*next) : -1;
+      if (!next) ++stopped;
+      MPI_Send(&unit, 1, MPI_LONG_LONG, status.MPI_SOURCE, kAssign, MPI_COMM_WORLD);
+    } else if (status.MPI_TAG == kResult) {
+      int count = 0;
+      MPI_Get_count(&status, MPI_CHAR, &count);
+      buffer.resize(static_cast<std::size_t>(count));
+      MPI_Recv(buffer.data(), count, MPI_CHAR, status.MPI_SOURCE, kResult, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+      const std::string line(buffer.begin(), buffer.end());
+      const std::size_t space = line.find(' ');
+      source.complete(std::stoull(line.substr(0, space)), experiment::decode_episode(line.substr(space + 1)));
+    } else {
+      throw Error("sweep mpi: unexpected message tag " + std::to_string(status.MPI_TAG));
+    }
+  }
+}
+
+}  // namespace rftaxis::cli::mpi

@@ -1,0 +1,46 @@
+#pragma once
+// `rftaxis sweep` (docs/sweep.md), shared by the CLI and the MPI driver (apps/mpi): the options,
+// the journal, and the final files written once every episode is in.
+#include <CLI/CLI.hpp>
+#include <filesystem>
+#include <string>
+
+#include "rftaxis/experiment/sweep.hpp"
+
+namespace rftaxis::cli {
+
+struct SweepOptions {
+  std::string spec_file, out_dir;
+  int threads = 1;
+  bool quiet = false, no_figures = false;
+  std::string program = "rftaxis sweep";  ///< names the command in provenance.json
+
+  void add_to(CLI::App& app);
+  /// The command, as provenance.json records it: program, spec, --out, --threads and flags.
+  std::string command_line() const;
+};
+
+/// The spec's identity hash: what a journal is checked against.
+std::string sweep_identity_hash(const experiment::SweepSpec& spec);
+
+/// Writes the final files into out_dir from a complete journal, each through a temporary file and a
+/// rename: episodes.csv (one row per episode, in point/episode order), summary.json and summary.csv
+/// (per point, with intervals), provenance.json and the figures (unless no_figures).
+void finalise_sweep(const experiment::SweepSpec& spec, const experiment::SweepJournal& journal, const SweepOptions& o);
+
+/// A progress line on stderr every few episodes.
+class SweepProgress {
+ public:
+  SweepProgress(std::uint64_t done, std::uint64_t total, bool quiet) : done_(done), total_(total), quiet_(quiet) {}
+  void step();
+
+ private:
+  std::mutex mutex_;
+  std::uint64_t done_, total_;
+  bool quiet_;
+};
+
+/// The single-process sweep: run what the journal lacks on o.threads threads, then finalise.
+int run_sweep(const SweepOptions& o);
+
+}  // namespace rftaxis::cli

@@ -1,0 +1,55 @@
+#pragma once
+// A sweep spec (docs/sweep.md): a base scenario, axes over any scenario key (values or a range;
+// several keys zipped into one axis), episodes per point and a master seed. The points are the
+// cartesian product of the axes, the first axis varying slowest. A point is the base scenario with
+// one `--set key=value` override per axis key (experiment/scenario.hpp's override machinery), so a
+// point's episode k is exactly episode k of `simulate --scenario BASE --set ... --seed SEED`.
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "rftaxis/experiment/scenario.hpp"
+
+namespace rftaxis::experiment {
+
+/// One axis: one key, or several zipped keys that advance together. values[j][i] is the YAML text
+/// (flow style) of key i at step j.
+struct SweepAxis {
+  std::vector<std::string> keys;
+  std::vector<std::vector<std::string>> values;
+  /// Every key's values are numbers (the axis can be a figure's abscissa: its first key).
+  bool numeric = false;
+};
+
+struct SweepSpec {
+  std::string file;                      ///< where the spec was read from
+  std::string text;                      ///< the spec's bytes (hashed into the provenance)
+  std::string base_file;                 ///< base scenario file (absolute or relative to cwd); empty = built-in
+  std::string base_text;                 ///< its bytes
+  std::vector<Override> base_overrides;  ///< `set:` applied to every point, before the axes
+  std::vector<SweepAxis> axes;
+  std::uint64_t runs = 0;  ///< episodes per point
+  std::uint64_t seed = 1;  ///< master seed (default: the base scenario's)
+
+  std::size_t point_count() const;
+  std::uint64_t episode_count() const { return runs * point_count(); }
+  /// The axis steps of point p (index per axis), first axis slowest.
+  std::vector<std::size_t> point_steps(std::size_t p) const;
+  /// Every (key, value) of point p, in axis order.
+  std::vector<Override> point_overrides(std::size_t p) const;
+  /// The scenario of point p (throws ConfigError).
+  Scenario point_scenario(std::size_t p) const;
+  /// The keys of every axis, flattened (the tidy output's leading columns).
+  std::vector<std::string> columns() const;
+  /// A canonical description of what the sweep computes (base scenario bytes, overrides, points,
+  /// runs, seed): equal identities produce equal episodes; what a resumed output is checked against.
+  std::string identity() const;
+};
+
+/// Reads and validates a spec: strict keys, non-empty axes, no key twice, runs >= 1, and every
+/// point's scenario valid. Throws ConfigError naming the spec file, line and key.
+SweepSpec load_sweep_spec(const std::filesystem::path& file);
+SweepSpec parse_sweep_spec(const std::string& yaml, const std::string& file);
+
+}  // namespace rftaxis::experiment

@@ -1,0 +1,241 @@
+#include "rftaxis/experiment/sweep_spec.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "rftaxis/core/error.hpp"
+#include "yaml_reader.hpp"
+
+namespace rftaxis::experiment {
+namespace {
+
+using detail::MapReader;
+
+std::string flow_yaml(const YAML::Node& n) {
+  YAML::Emitter e;
+  e.SetSeqFormat(YAML::Flow);
+  e.SetMapFormat(YAML::Flow);
+  e << n;
+  return e.c_str();
+}
+
+bool is_number(const std::string& text) {
+  try {
+    const YAML::Node n = YAML::Load(text);
+    if (!n.IsScalar()) return false;
+    (void)n.as<double>();
+    return true;
+  } catch (const YAML::Exception&) {
+    return false;
+  }
+}
+
+std::string range_value(double v) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.12g", v);  // from + i step without 0.30000000000000004
+  return buf;
+}
+
+// Unknown keys first: a misspelt key is the likeliest mistake, and reading the others first would
+// report what it should have given instead.
+void check_keys(const MapReader& m, const std::set<std::string>& known) {
+  for (const std::string& k : m.keys())
+    if (!known.count(k)) m.fail_at(m.node()[k], m.key_path(k), "unknown key");
+}
+
+// One key's values: `values: [...]` or `range: {from, to, step}` (inclusive of `to`).
+std::vector<std::string> read_values(const MapReader& m) {
+  const bool has_values = m.has("values"), has_range = m.has("range");
+  if (has_values == has_range) m.fail(has_values ? "range" : "values", "give exactly one of values or range");
+  std::vector<std::string> out;
+  if (has_values) {
+    const YAML::Node n = m.raw("values");
+    if (!n.IsSequence()) m.fail_at(n, m.key_path("values"), "expected a list of values");
+    for (const auto& item : n) {
+      if (!item.IsScalar() && !item.IsSequence())
+        m.fail_at(item, m.key_path("values"), "expected a scalar or a list, got a mapping");
+      out.push_back(flow_yaml(item));
+    }
+    if (out.empty()) m.fail("values", "empty axis: give at least one value");
+    return out;
+  }
+  const MapReader r = m.map("range");
+  check_keys(r, {"from", "to", "step"});
+  const double from = r.number("from"), to = r.number("to"), step = r.number("step");
+  r.finish();
+  r.check("step", step > 0.0, "must be > 0");
+  if (to < from) r.fail("to", "empty axis: to < from");
+  const double n = std::floor((to - from) / step + 1e-9);
+  r.check("step", n < 1e6, "gives more than a million values");
+  for (double i = 0; i <= n; ++i) out.push_back(range_value(from + i * step));
+  return out;
+}
+
+}  // namespace
+
+std::size_t SweepSpec::point_count() const {
+  std::size_t n = 1;
+  for (const auto& a : axes) n *= a.values.size();
+  return n;
+}
+
+std::vector<std::size_t> SweepSpec::point_steps(std::size_t p) const {
+  std::vector<std::size_t> steps(axes.size());
+  for (std::size_t i = axes.size(); i-- > 0;) {
+    steps[i] = p % axes[i].values.size();
+    p /= axes[i].values.size();
+  }
+  return steps;
+}
+
+std::vector<Override> SweepSpec::point_overrides(std::size_t p) const {
+  std::vector<Override> out;
+  const auto steps = point_steps(p);
+  for (std::size_t i = 0; i < axes.size(); ++i)
+    for (std::size_t k = 0; k < axes[i].keys.size(); ++k) out.push_back({axes[i].keys[k], axes[i].values[steps[i]][k]});
+  return out;
+}
+
+Scenario SweepSpec::point_scenario(std::size_t p) const {
+  std::vector<Override> all = base_overrides;
+  for (auto& o : point_overrides(p)) all.push_back(std::move(o));
+  return base_file.empty() ? default_scenario(all) : parse_scenario(base_text, base_file, all);
+}
+
+std::vector<std::string> SweepSpec::columns() const {
+  std::vector<std::string> out;
+  for (const auto& a : axes) out.insert(out.end(), a.keys.begin(), a.keys.end());
+  return out;
+}
+
+std::string SweepSpec::identity() const {
+  std::ostringstream o;
+  o << "rftaxis sweep v1\nbase " << (base_file.empty() ? "<built-in default>" : base_file) << "\n"
+    << (base_file.empty() ? default_scenario_yaml() : base_text) << "\nruns " << runs << "\nseed " << seed << "\n";
+  for (const auto& s : base_overrides) o << "set " << s.path << "=" << s.value << "\n";
+  for (const auto& a : axes) {
+    o << "axis";
+    for (const auto& k : a.keys) o << " " << k;
+    o << "\n";
+    for (const auto& row : a.values) {
+      for (const auto& v : row) o << " " << v;
+      o << "\n";
+    }
+  }
+  return o.str();
+}
+
+SweepSpec parse_sweep_spec(const std::string& yaml, const std::string& file) {
+  detail::Source src{file, {}};
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml);
+  } catch (const YAML::Exception& e) {
+    throw ConfigError(file, e.mark.line >= 0 ? e.mark.line + 1 : 0, "<yaml>", e.msg);
+  }
+  if (!root.IsMap()) throw ConfigError(file, 1, "<top>", "expected a mapping (scenario, set, runs, seed, axes)");
+  const MapReader top(root, "", src);
+  check_keys(top, {"scenario", "set", "runs", "seed", "axes"});
+  SweepSpec spec;
+  spec.file = file;
+  spec.text = yaml;
+  // The base scenario, relative to the spec's folder.
+  if (top.has("scenario")) {
+    std::filesystem::path base(top.text("scenario"));
+    if (base.is_relative()) base = std::filesystem::path(file).parent_path() / base;
+    spec.base_file = base.lexically_normal().string();
+    std::ifstream in(spec.base_file);
+    if (!in) top.fail("scenario", "cannot open scenario file '" + spec.base_file + "'");
+    std::stringstream ss;
+    ss << in.rdbuf();
+    spec.base_text = ss.str();
+  }
+  std::set<std::string> seen;
+  auto claim = [&](const MapReader& m, const std::string& field, const std::string& key) {
+    if (!seen.insert(key).second) m.fail(field, "duplicate axis: " + key + " is swept (or set) twice");
+  };
+  if (top.has("set")) {
+    const YAML::Node set = top.raw("set");
+    if (!set.IsMap()) top.fail_at(set, "set", "expected a mapping of scenario keys to values");
+    for (const auto& kv : set) {
+      const std::string key = kv.first.Scalar();
+      if (!seen.insert(key).second) top.fail_at(kv.first, "set." + key, "duplicate key");
+      spec.base_overrides.push_back({key, flow_yaml(kv.second)});
+    }
+  }
+  const double runs = top.number("runs");
+  top.check("runs", runs >= 1 && runs == std::floor(runs) && runs <= 1e8, "must be an integer >= 1");
+  spec.runs = static_cast<std::uint64_t>(runs);
+  for (const MapReader& a : top.map_list("axes")) {
+    SweepAxis axis;
+    auto read_key = [&](const MapReader& m) {
+      check_keys(m, {"key", "values", "range"});
+      const std::string key = m.text("key");
+      if (key.empty()) m.fail("key", "must name a scenario key, e.g. taxis.algorithm");
+      claim(m, "key", key);
+      axis.keys.push_back(key);
+      return read_values(m);
+    };
+    if (a.has("zip")) {
+      check_keys(a, {"zip"});
+      const auto parts = a.map_list("zip");
+      if (parts.size() < 2) a.fail("zip", "expected a list of at least two {key, values} axes");
+      std::vector<std::vector<std::string>> columns;
+      for (const auto& part : parts) {
+        columns.push_back(read_key(part));
+        part.finish();
+        if (columns.back().size() != columns.front().size())
+          part.fail("values", "zipped axes differ in length: " + std::to_string(columns.back().size()) +
+                                  " values against " + std::to_string(columns.front().size()) + " for " +
+                                  axis.keys.front());
+      }
+      for (std::size_t j = 0; j < columns.front().size(); ++j) {
+        axis.values.emplace_back();
+        for (const auto& c : columns) axis.values.back().push_back(c[j]);
+      }
+    } else {
+      for (auto& v : read_key(a)) axis.values.push_back({std::move(v)});
+    }
+    a.finish();
+    axis.numeric = true;
+    for (const auto& row : axis.values)
+      for (const auto& v : row) axis.numeric = axis.numeric && is_number(v);
+    spec.axes.push_back(std::move(axis));
+  }
+  // The seed: given, or the base scenario's.
+  const Scenario base = spec.base_file.empty() ? default_scenario(spec.base_overrides)
+                                               : parse_scenario(spec.base_text, spec.base_file, spec.base_overrides);
+  const double seed = top.number("seed", static_cast<double>(base.seed));
+  top.check("seed", seed >= 0.0 && seed == std::floor(seed) && seed < 9.007199254740992e15,
+            "must be a non-negative integer");
+  spec.seed = static_cast<std::uint64_t>(seed);
+  top.finish();
+  // Every point must be a valid scenario; name the axis key that made it invalid.
+  for (std::size_t p = 0; p < spec.point_count(); ++p) {
+    try {
+      (void)spec.point_scenario(p);
+    } catch (const ConfigError& e) {
+      std::string overrides;
+      for (const auto& o : spec.point_overrides(p))
+        overrides += (overrides.empty() ? "" : ", ") + o.path + "=" + o.value;
+      throw ConfigError(file, 0, e.key(),
+                        e.reason() + " (at point " + std::to_string(p) + ": " + overrides + "; " + e.file() + ")");
+    }
+  }
+  return spec;
+}
+
+SweepSpec load_sweep_spec(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  if (!in) throw ConfigError(file.string(), 0, "<file>", "cannot open sweep spec");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return parse_sweep_spec(ss.str(), file.string());
+}
+
+}  // namespace rftaxis::experiment

@@ -1,0 +1,184 @@
+// The sweep's library side: spec parsing, the journal's durability rules, the episode codec and
+// the intervals of its summaries.
+#include "rftaxis/experiment/sweep.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+
+#include "rftaxis/core/error.hpp"
+#include "rftaxis/core/rng.hpp"
+#include "rftaxis/experiment/confidence.hpp"
+
+namespace rftaxis::experiment {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path fresh_dir(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("rftaxis_sweep_test_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(d);
+  return d;
+}
+
+TEST(SweepSpec, PointsAreTheProductFirstAxisSlowest) {
+  const SweepSpec s = parse_sweep_spec(R"(
+runs: 3
+seed: 5
+axes:
+  - {key: taxis.algorithm, values: [fdsa, spsa]}
+  - {key: radio.noise_sigma_db, range: {from: 0, to: 0.3, step: 0.1}}
+)",
+                                       "<test>");
+  ASSERT_EQ(s.point_count(), 8u);
+  EXPECT_EQ(s.episode_count(), 24u);
+  EXPECT_EQ(s.seed, 5u);
+  const auto o = s.point_overrides(5);  // spsa, 0.1
+  ASSERT_EQ(o.size(), 2u);
+  EXPECT_EQ(o[0].value, "spsa");
+  EXPECT_EQ(o[1].value, "0.1");
+  EXPECT_EQ(s.point_overrides(7)[1].value, "0.3");  // the range includes its end, printed without 0.30000000000000004
+  EXPECT_FALSE(s.axes[0].numeric);
+  EXPECT_TRUE(s.axes[1].numeric);
+  EXPECT_DOUBLE_EQ(s.point_scenario(7).measurement.noise_sigma_db, 0.3);
+}
+
+TEST(SweepSpec, ZippedKeysAdvanceTogetherAndIdentityFollowsTheSpec) {
+  const std::string text = R"(
+runs: 2
+axes:
+  - zip: [{key: taxis.gains.a, values: [1, 2, 3]}, {key: taxis.gains.h, values: [0.5, 0.6, 0.7]}]
+)";
+  const SweepSpec s = parse_sweep_spec(text, "<test>");
+  ASSERT_EQ(s.point_count(), 3u);
+  EXPECT_EQ(s.point_overrides(2)[1].value, "0.7");
+  EXPECT_EQ(s.columns(), (std::vector<std::string>{"taxis.gains.a", "taxis.gains.h"}));
+  const SweepSpec more = parse_sweep_spec(text + "seed: 9\n", "<test>");
+  EXPECT_NE(s.identity(), more.identity());
+  EXPECT_EQ(s.identity(), parse_sweep_spec(text, "<other name>").identity());
+}
+
+TEST(SweepSpec, BadSpecsNameTheKey) {
+  const auto key_of = [](const std::string& yaml) {
+    try {
+      (void)parse_sweep_spec(yaml, "<test>");
+    } catch (const ConfigError& e) {
+      return e.key();
+    }
+    return std::string("<no error>");
+  };
+  EXPECT_EQ(key_of("runs: 0\naxes: []\n"), "runs");
+  EXPECT_EQ(key_of("runs: 2\nrunz: 3\n"), "runz");
+  EXPECT_EQ(key_of("runs: 2\naxes: [{key: taxis.algorithm, values: []}]\n"), "axes[0].values");
+  EXPECT_EQ(key_of("runs: 2\naxes: [{key: taxis.algorithm, values: [a]}, {key: taxis.algorithm, values: [b]}]\n"),
+            "axes[1].key");
+  EXPECT_EQ(key_of("runs: 2\naxes: [{key: taxis.algorithm, values: [warp]}]\n"), "taxis.algorithm");
+  EXPECT_EQ(key_of("runs: 2\naxes: [{key: taxis.nonsense, values: [1]}]\n"), "taxis.nonsense");
+}
+
+TEST(EpisodeCodec, RoundTripsEveryFieldExactly) {
+  EpisodeResult r;
+  r.index = 17, r.seed = 0xfedcba9876543210ULL, r.success = true, r.final_error_m = 0.1 + 0.2;
+  r.estimate_error_m = 1e-300, r.path_length_m = 123.456789012345678, r.straight_m = 3, r.geodesic_m = 4.5;
+  r.contacts = 7, r.wall_crossings = 0, r.success_radius_m = 1,
+  r.reach_path_m = std::numeric_limits<double>::infinity();
+  r.packets = 12345, r.time_s = 99.5, r.iterations = 40, r.holds = 2, r.arrived = true, r.uncertainty_m = 0.25;
+  r.rejected_peaks = 1, r.noise_sigma_db = std::nan(""), r.sweep_noise_sigma_db = 2.5, r.ascent_reaches = false;
+  r.ascent_reach_path_m = 17.25, r.termination = "budget exhausted (path)";
+  const EpisodeResult b = decode_episode(encode_episode(r));
+  EXPECT_EQ(encode_episode(b), encode_episode(r));
+  EXPECT_EQ(b.final_error_m, r.final_error_m);
+  EXPECT_TRUE(std::isinf(b.reach_path_m));
+  EXPECT_TRUE(std::isnan(b.noise_sigma_db));
+  EXPECT_EQ(b.termination, r.termination);
+  EXPECT_THROW(decode_episode("1 2 3"), Error);
+}
+
+TEST(SweepJournal, KeepsWhatFinishedCutsATornTailRefusesAnotherSpec) {
+  const fs::path dir = fresh_dir("journal");
+  EpisodeResult r;
+  r.termination = "converged";
+  {
+    SweepJournal j(dir, "aaaa", 5);
+    for (std::uint64_t u : {3u, 0u, 4u}) {
+      r.index = u;
+      j.append(u, r);
+    }
+    j.append(3, r);  // twice: kept once
+    EXPECT_EQ(j.done_count(), 3u);
+  }
+  const auto intact = fs::file_size(dir / "journal.txt");
+  {
+    std::ofstream(dir / "journal.txt", std::ios::app) << "0123456789abcdef 1 torn";  // no newline
+  }
+  {
+    SweepJournal j(dir, "aaaa", 5);
+    EXPECT_EQ(j.done_count(), 3u);
+    EXPECT_TRUE(j.done(4));
+    EXPECT_FALSE(j.done(1));
+    EXPECT_GT(j.discarded_bytes(), 0u);
+    EXPECT_EQ(fs::file_size(dir / "journal.txt"), intact);
+    EXPECT_THROW(j.for_each([](std::uint64_t, const EpisodeResult&) {}), Error);  // units 1, 2 missing
+    for (std::uint64_t u : {1u, 2u}) {
+      r.index = u;
+      j.append(u, r);
+    }
+    std::vector<std::uint64_t> order;
+    j.for_each([&](std::uint64_t u, const EpisodeResult& e) {
+      EXPECT_EQ(e.index, u);
+      order.push_back(u);
+    });
+    EXPECT_EQ(order, (std::vector<std::uint64_t>{0, 1, 2, 3, 4}));
+  }
+  EXPECT_THROW(SweepJournal(dir, "bbbb", 5), ConfigError);
+  EXPECT_THROW(SweepJournal(dir, "aaaa", 6), ConfigError);
+  fs::remove_all(dir);
+}
+
+TEST(Confidence, NormalQuantileAndWilsonClosedForms) {
+  EXPECT_NEAR(normal_quantile(0.975), 1.959963984540054, 1e-12);
+  EXPECT_NEAR(normal_quantile(0.001), -3.090232306167813, 1e-11);
+  // k = 0: the upper bound is z^2 / (n + z^2) exactly.
+  const double z = 1.959963984540054;
+  const auto none = wilson_interval(0, 10);
+  EXPECT_NEAR(none.lo, 0.0, 1e-15);
+  EXPECT_NEAR(none.hi, z * z / (10 + z * z), 1e-12);
+  // Symmetry: the interval of n - k is the mirror of that of k.
+  const auto a = wilson_interval(7, 40), b = wilson_interval(33, 40);
+  EXPECT_NEAR(a.lo, 1 - b.hi, 1e-12);
+  EXPECT_NEAR(a.hi, 1 - b.lo, 1e-12);
+  EXPECT_LT(a.lo, 7.0 / 40);
+  EXPECT_GT(a.hi, 7.0 / 40);
+}
+
+// Coverage of the true median of N(0, 1) by the bootstrap interval from 51 draws: near the nominal
+// 0.95, within 3 binomial standard errors of the reps (plus the method's own small-sample deficit,
+// allowed 0.03), for three seeds.
+TEST(Confidence, BootstrapMedianIntervalCoversNearNominal) {
+  constexpr int kReps = 200;
+  const double se = std::sqrt(0.95 * 0.05 / kReps);
+  for (std::uint64_t seed : {1u, 2u, 3u}) {
+    Rng rng(seed);
+    int covered = 0;
+    for (int rep = 0; rep < kReps; ++rep) {
+      std::vector<double> x(51);
+      for (auto& v : x) v = rng.normal();
+      const auto ci = bootstrap_quantile_interval(x, 0.5, derive_seed(seed, static_cast<std::uint64_t>(rep)), 500);
+      covered += ci.lo <= 0.0 && 0.0 <= ci.hi;
+    }
+    const double coverage = covered / static_cast<double>(kReps);
+    EXPECT_GT(coverage, 0.95 - 0.03 - 3 * se) << "seed " << seed;
+    EXPECT_LE(coverage, 1.0);
+  }
+  // Deterministic from its seed; +inf values are valid.
+  const std::vector<double> v{1, 2, 3, std::numeric_limits<double>::infinity()};
+  const auto c1 = bootstrap_quantile_interval(v, 0.5, 9), c2 = bootstrap_quantile_interval(v, 0.5, 9);
+  EXPECT_EQ(c1.lo, c2.lo);
+  EXPECT_EQ(c1.hi, c2.hi);
+}
+
+}  // namespace
+}  // namespace rftaxis::experiment
