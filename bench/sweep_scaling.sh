@@ -4,9 +4,9 @@
 # peak memory (max RSS, /usr/bin/time -v) of a sweep and of one with 10x the episodes.
 # The machine's load average is printed before and after: on a shared machine the efficiency is
 # only meaningful when both are well below the core count.
-# Usage: bench/sweep_scaling.sh BUILD_DIR [RUNS]   (RUNS per point of the timing sweep, default 8)
+# Usage: bench/sweep_scaling.sh BUILD_DIR [RUNS]   (RUNS per point of the timing sweep, default 40)
 set -eu
-build=$1 runs=${2:-8}
+build=$1 runs=${2:-40}
 src=$(cd "$(dirname "$0")/.." && pwd)
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
@@ -44,7 +44,7 @@ echo "2 ranks: $r2 episodes/s   (results $same)"
 awk -v a="$r1" -v b="$r2" 'BEGIN { printf "efficiency at 2 ranks: %.2f\n", b / (2 * a) }'
 echo "load average after:  $(cut -d' ' -f1-3 /proc/loadavg)"
 # Memory against the number of episodes: the same grid with RUNS_M and 10 RUNS_M runs per point.
-for m in 10 100; do
+for m in 50 500; do
   make_spec "$work/mem$m.yaml" "$m"
   sed -i 's/taxis.iterations: 40/taxis.iterations: 2/' "$work/mem$m.yaml"
   /usr/bin/time -v "$build/apps/rftaxis/rftaxis" sweep "$work/mem$m.yaml" --out "$work/mem$m" --quiet --no-figures \

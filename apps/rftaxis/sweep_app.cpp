@@ -4,6 +4,7 @@
 #include <unistd.h>
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <iostream>
@@ -237,8 +238,9 @@ class Finaliser {
         {"axes", axes}};
   }
 
-  // Success rate and median reach ratio against each numeric axis: one curve per algorithm and
-  // combination of the other axes' values, with its 95 % interval as a band.
+  // Success rate and median reach ratio against each numeric axis (its first key): one curve per
+  // algorithm and combination of the other keys' values (a zipped partner's too), with its 95 %
+  // interval as a band.
   void figures() const {
     for (std::size_t a = 0; a < spec_.axes.size(); ++a) {
       if (!spec_.axes[a].numeric) continue;
@@ -252,7 +254,8 @@ class Finaliser {
           std::size_t c = 0;
           for (std::size_t i = 0; i < spec_.axes.size(); ++i) {
             for (std::size_t k = 0; k < spec_.axes[i].keys.size(); ++k, ++c)
-              if (i != a && spec_.axes[i].keys[k] != "taxis.algorithm" && spec_.axes[i].keys[k] != "taxis.estimator")
+              if ((i != a || k > 0) && spec_.axes[i].keys[k] != "taxis.algorithm" &&
+                  spec_.axes[i].keys[k] != "taxis.estimator")
                 name += ", " + spec_.axes[i].keys[k] + "=" + r.values[c];
           }
           curves[name].push_back(&r);
@@ -269,7 +272,10 @@ class Finaliser {
         int colour = 0;
         static const char* kColours[] = {"#1f77b4", "#d62728", "#2ca02c", "#ff7f0e",
                                          "#9467bd", "#8c564b", "#e377c2", "#7f7f7f"};
-        for (const auto& [name, points] : curves) {
+        for (auto& [name, points] : curves) {
+          std::stable_sort(points.begin(), points.end(), [&](const PointRow* l, const PointRow* r) {
+            return std::stod(l->values[column]) < std::stod(r->values[column]);
+          });
           plot::Series band{"", {}, {}, "filledcurves", ""}, line{name, {}, {}, "linespoints", ""};
           const std::string lc = std::string("lc rgb '") + kColours[colour++ % 8] + "'";
           band.spec = lc;

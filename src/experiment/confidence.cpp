@@ -58,7 +58,8 @@ ConfidenceInterval wilson_interval(std::uint64_t successes, std::uint64_t n, dou
   const double nn = static_cast<double>(n), p = static_cast<double>(successes) / nn;
   const double centre = (p + z2 / (2 * nn)) / (1 + z2 / nn);
   const double half = z / (1 + z2 / nn) * std::sqrt(p * (1 - p) / nn + z2 / (4 * nn * nn));
-  return {std::max(0.0, centre - half), std::min(1.0, centre + half)};
+  // At k = 0 (k = n) the lower (upper) end is exactly 0 (1); say so rather than leave rounding.
+  return {successes == 0 ? 0.0 : std::max(0.0, centre - half), successes == n ? 1.0 : std::min(1.0, centre + half)};
 }
 
 ConfidenceInterval bootstrap_quantile_interval(std::span<const double> values, double q, std::uint64_t seed,

@@ -144,7 +144,8 @@ TEST(Confidence, NormalQuantileAndWilsonClosedForms) {
   // k = 0: the upper bound is z^2 / (n + z^2) exactly.
   const double z = 1.959963984540054;
   const auto none = wilson_interval(0, 10);
-  EXPECT_NEAR(none.lo, 0.0, 1e-15);
+  EXPECT_EQ(none.lo, 0.0);
+  EXPECT_EQ(wilson_interval(10, 10).hi, 1.0);
   EXPECT_NEAR(none.hi, z * z / (10 + z * z), 1e-12);
   // Symmetry: the interval of n - k is the mirror of that of k.
   const auto a = wilson_interval(7, 40), b = wilson_interval(33, 40);
