@@ -63,7 +63,12 @@ int run_rank(const cli::SweepOptions& o, int rank) {
         failure = std::current_exception();
       }
     });
-    cli::mpi::serve(source, total - o.threads);
+    try {
+      cli::mpi::serve(source, total - o.threads);
+    } catch (const std::exception& e) {  // the journal cannot be written: nothing can go on
+      std::cerr << "error: rank 0: " << e.what() << "\n";
+      MPI_Abort(MPI_COMM_WORLD, 1);
+    }
     local.join();
     if (failure) std::rethrow_exception(failure);
     cli::finalise_sweep(*spec, *journal, o);

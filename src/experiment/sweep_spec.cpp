@@ -115,7 +115,9 @@ std::vector<std::string> SweepSpec::columns() const {
 
 std::string SweepSpec::identity() const {
   std::ostringstream o;
-  o << "rftaxis sweep v1\nbase " << (base_file.empty() ? "<built-in default>" : base_file) << "\n"
+  // The base scenario by its bytes, not its path: the same spec named from another folder is the
+  // same sweep.
+  o << "rftaxis sweep v1\nbase " << (base_file.empty() ? "<built-in default>" : "file") << "\n"
     << (base_file.empty() ? default_scenario_yaml() : base_text) << "\nruns " << runs << "\nseed " << seed << "\n";
   for (const auto& s : base_overrides) o << "set " << s.path << "=" << s.value << "\n";
   for (const auto& a : axes) {
