@@ -48,8 +48,11 @@ for kill in 1 2; do
   kill -9 $(pgrep -P $pid) $pid 2>/dev/null
   wait $pid 2>/dev/null
   flock -w 20 "$work/resume/journal.txt" true
-  echo "kill $kill: $(($(wc -l <"$work/resume/journal.txt") - 1)) of 24 episodes in the journal" >>"$work/resume.log"
+  left=$(($(wc -l <"$work/resume/journal.txt") - 1))
+  echo "kill $kill: $left of 24 episodes in the journal" >>"$work/resume.log"
+  ((left < 24)) && mid=$((${mid:-0} + 1))
 done
+((${mid:-0} >= 1)) && pass "SIGKILL of the MPI job landed mid-run (${mid} of 2)" || fail "no MPI kill landed before the end"
 "${mpi[@]}" -np 3 "$mpi_bin" "$spec" --out "$work/resume" --quiet --no-figures >>"$work/resume.log" 2>&1
 same "$work/np1/out" "$work/resume" episodes.csv summary.csv summary.json && pass "killed MPI run resumed on 3 ranks: identical" \
   || { fail "MPI resume differs"; tail "$work/resume.log"; }

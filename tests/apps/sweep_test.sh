@@ -41,13 +41,13 @@ for trial in 1 2 3 4; do
   RANDOM=$((trial * 7919))
   out=$work/kill$trial/out
   kills=0 partial=0
-  for attempt in $(seq 1 12); do
+  for attempt in $(seq 1 8); do
     before=$(lines "$out")
     mkdir -p "$work/kill$trial"
     (cd "$work/kill$trial" && exec "$bin" sweep "$spec" --out out --quiet) >>"$work/kill$trial.log" 2>&1 &  # $! is rftaxis
     pid=$!
-    if ((RANDOM % 3 == 0)); then
-      sleep "0.$((RANDOM % 10))$((RANDOM % 10))"
+    if ((attempt > 1 && RANDOM % 3 == 0)); then  # the first kill always waits for new lines: mid-run
+      sleep "0.$((RANDOM % 4))$((RANDOM % 10))"
     else
       want=$((before + 1 + RANDOM % 4))
       for _ in $(seq 1 3000); do
