@@ -26,6 +26,9 @@ else()
   set(_python_default OFF)
 endif()
 option(RFTAXIS_PYTHON "Build the Python bindings (python/) and their tests" ${_python_default})
+# The MPI sweep driver (apps/mpi, docs/sweep.md): on by default where Debian's OpenMPI is installed.
+find_package(MPI QUIET COMPONENTS CXX)
+option(RFTAXIS_MPI "Build rftaxis_sweep_mpi (apps/mpi) and its tests" ${MPI_CXX_FOUND})
 
 include(GNUInstallDirs)
 include(cmake/rftaxis_module.cmake)
@@ -36,6 +39,7 @@ find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nanoflann REQUIRED)  # libnanoflann-dev: KD-tree neighbour queries (radio/kriging)
+find_package(OpenSSL REQUIRED COMPONENTS Crypto)  # libssl-dev: SHA-256 of sweep specs and journal lines
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(PCAP REQUIRED IMPORTED_TARGET libpcap)
 pkg_check_modules(PNG REQUIRED IMPORTED_TARGET libpng)
@@ -83,6 +87,10 @@ if(RFTAXIS_FUZZ)
 endif()
 if(RFTAXIS_ROS)
   add_subdirectory(apps/ros)
+endif()
+if(RFTAXIS_MPI)
+  find_package(MPI REQUIRED COMPONENTS CXX)
+  add_subdirectory(apps/mpi)
 endif()
 
 # Installation: headers, libraries, the CLI and a CMake package config.
