@@ -31,9 +31,12 @@ function(rftaxis_ros_test name)
 endfunction()
 
 # Graph tests: rosmaster + roslaunch + the nodes; each test in its own process (and master).
+# The end-to-end and fault tests run the graph against a wall-clock limit and simulated time that
+# runs faster than it: RUN_SERIAL, so that a CPU-heavy test beside them cannot starve the nodes
+# (seen at load average 10: an episode 0.01 s over its limit, a step guard acting once).
 rftaxis_ros_test(ros_e2e_test SOURCES ros_e2e_test.cpp ros_graph.cpp)
 gtest_discover_tests(ros_e2e_test TEST_PREFIX "ros_e2e_test." DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60
-                     PROPERTIES TIMEOUT 700 FIXTURES_SETUP ros_e2e_bag LABELS ros ENVIRONMENT "${_ros_env}")
+                     PROPERTIES TIMEOUT 700 FIXTURES_SETUP ros_e2e_bag LABELS ros RUN_SERIAL TRUE ENVIRONMENT "${_ros_env}")
 
 # Units: no master (messages, conversion, parameters, odometry, controller, the loop offline).
 rftaxis_ros_test(ros_units_test SOURCES ros_units_test.cpp)
@@ -43,7 +46,7 @@ gtest_discover_tests(ros_units_test TEST_PREFIX "ros_units_test." DISCOVERY_MODE
 # Faults through a relay in the test (each test its own master).
 rftaxis_ros_test(ros_fault_test SOURCES ros_fault_test.cpp ros_graph.cpp)
 gtest_discover_tests(ros_fault_test TEST_PREFIX "ros_fault_test." DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60
-                     PROPERTIES TIMEOUT 200 LABELS ros ENVIRONMENT "${_ros_env}")
+                     PROPERTIES TIMEOUT 200 LABELS ros RUN_SERIAL TRUE ENVIRONMENT "${_ros_env}")
 
 # The bag recorded by ros_e2e_test, read back with librosbag (needs that test's fixture).
 rftaxis_ros_test(ros_bag_test SOURCES ros_bag_test.cpp)
@@ -53,7 +56,7 @@ gtest_discover_tests(ros_bag_test TEST_PREFIX "ros_bag_test." DISCOVERY_MODE PRE
 # ~drive: move_base against an action server in the test.
 rftaxis_ros_test(ros_move_base_test SOURCES ros_move_base_test.cpp ros_graph.cpp)
 gtest_discover_tests(ros_move_base_test TEST_PREFIX "ros_move_base_test." DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60
-                     PROPERTIES TIMEOUT 200 LABELS ros ENVIRONMENT "${_ros_env}")
+                     PROPERTIES TIMEOUT 200 LABELS ros RUN_SERIAL TRUE ENVIRONMENT "${_ros_env}")
 
 # The launch files parse and set what they should (roslaunch --dump-params; no master needed).
 set(_launch_env "ROS_PACKAGE_PATH=${RFTAXIS_ROS_DEVEL}/share;ROS_HOME=${CMAKE_CURRENT_BINARY_DIR};ROS_LOG_DIR=${CMAKE_CURRENT_BINARY_DIR}/log")
