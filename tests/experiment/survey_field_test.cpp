@@ -2,6 +2,7 @@
 #include "rftaxis/experiment/survey_field.hpp"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
@@ -56,7 +57,9 @@ TEST(SurveyField, TheGridCostsLittleAgainstKrigingAtThePoint) {
 }
 
 struct Scratch {
-  std::filesystem::path dir = std::filesystem::temp_directory_path() / "rftaxis_survey_field_test";
+  // One directory per process: ctest runs each test in its own process, several at once.
+  std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("rftaxis_survey_field_test_" + std::to_string(::getpid()));
   Scratch() { std::filesystem::create_directories(dir); }
   ~Scratch() { std::filesystem::remove_all(dir); }
   std::filesystem::path write(const std::string& name, const std::string& text) const {

@@ -3,6 +3,7 @@
 #include "rftaxis/io/survey_csv.hpp"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -83,7 +84,7 @@ TEST(SurveyCsv, EveryBadInputNamesFileLineColumnAndReason) {
 }
 
 TEST(SurveyCsv, ReadsAFileAndSaysWhenItCannot) {
-  const auto dir = std::filesystem::temp_directory_path() / "rftaxis_survey_csv_test";
+  const auto dir = std::filesystem::temp_directory_path() / ("rftaxis_survey_csv_test_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   {
     std::ofstream(dir / "s.csv") << "x_m,y_m,node,rssi_dbm\n1,2,a,-50\n";
