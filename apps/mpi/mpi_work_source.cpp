@@ -9,12 +9,21 @@
 
 namespace rftaxis::cli::mpi {
 
+void RemoteWorkSource::request() {
+  long long ask = -1;
+  MPI_Send(&ask, 1, MPI_LONG_LONG, 0, kRequest, MPI_COMM_WORLD);
+  MPI_Irecv(&answer_, 1, MPI_LONG_LONG, 0, kAssign, MPI_COMM_WORLD, &pending_);
+  in_flight_ = true;
+}
+
 std::optional<std::uint64_t> RemoteWorkSource::next() {
   std::lock_guard lock(mutex_);
-  long long unit = -1;
-  MPI_Send(&unit, 1, MPI_LONG_LONG, 0, kRequest, MPI_COMM_WORLD);
-  MPI_Recv(&unit, 1, MPI_LONG_LONG, 0, kAssign, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+  if (!in_flight_) request();
+  MPI_Wait(&pending_, MPI_STATUS_IGNORE);
+  in_flight_ = false;
+  const long long unit = answer_;
   if (unit < 0) return std::nullopt;
+  request();  // the next unit travels while this one runs
   return static_cast<std::uint64_t>(unit);
 }
 
@@ -26,8 +35,10 @@ void RemoteWorkSource::complete(std::uint64_t unit, const experiment::EpisodeRes
 
 void serve(experiment::SweepWorkSource& source, int remote_threads) {
   int stopped = 0;
+  long long outstanding = 0;  // units handed out whose results have not come back
   std::vector<char> buffer;
-  while (stopped < remote_threads) {
+  // A worker asks ahead, so "nothing left" can reach it before its last result reaches us.
+  while (stopped < remote_threads || outstanding > 0) {
     int flag = 0;
     MPI_Status status;
     MPI_Iprobe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &flag, &status);
@@ -41,7 +52,10 @@ void serve(experiment::SweepWorkSource& source, int remote_threads) {
       MPI_Recv(&unit, 1, MPI_LONG_LONG, status.MPI_SOURCE, kRequest, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
       const auto next = source.next();
       unit = next ? static_cast<long long>(*next) : -1;
-      if (!next) ++stopped;
+      if (next)
+        ++outstanding;
+      else
+        ++stopped;
       MPI_Send(&unit, 1, MPI_LONG_LONG, status.MPI_SOURCE, kAssign, MPI_COMM_WORLD);
     } else if (status.MPI_TAG == kResult) {
       int count = 0;
@@ -51,6 +65,7 @@ void serve(experiment::SweepWorkSource& source, int remote_threads) {
       const std::string line(buffer.begin(), buffer.end());
       const std::size_t space = line.find(' ');
       source.complete(std::stoull(line.substr(0, space)), experiment::decode_episode(line.substr(space + 1)));
+      --outstanding;
     } else {
       throw Error("sweep mpi: unexpected message tag " + std::to_string(status.MPI_TAG));
     }
