@@ -21,8 +21,8 @@ ConfidenceInterval wilson_interval(std::uint64_t successes, std::uint64_t n, dou
 ConfidenceInterval bootstrap_quantile_interval(std::span<const double> values, double q, std::uint64_t seed,
                                                int resamples = 2000, double confidence = 0.95);
 
-/// The standard normal quantile Phi^-1(p), 0 < p < 1 (Acklam's rational approximation refined by
-/// one Halley step: |error| < 1e-12).
+/// The standard normal quantile Phi^-1(p), 0 < p < 1: calibrate::normal_quantile (one
+/// implementation for the calibration's and the sweep's intervals).
 double normal_quantile(double p);
 
 }  // namespace rftaxis::experiment
