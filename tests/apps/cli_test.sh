@@ -4,21 +4,7 @@
 set -u
 bin=$1 src=$2 work=$3
 rm -rf "$work" && mkdir -p "$work"
-failures=0 passes=0
-check() {  # check NAME EXPECTED_RC CMD...
-  local name=$1 want=$2
-  shift 2
-  "$@" >"$work/$name.out" 2>"$work/$name.err"
-  local rc=$?
-  if [[ $rc -ne $want ]]; then
-    echo "FAIL $name: exit $rc, want $want"; cat "$work/$name.err"; failures=$((failures + 1))
-  else
-    passes=$((passes + 1))
-  fi
-}
-expect_in() {  # expect_in NAME FILE PATTERN
-  if ! grep -q -- "$3" "$2"; then echo "FAIL $1: '$3' not in $2"; cat "$2"; failures=$((failures + 1)); else passes=$((passes + 1)); fi
-}
+source "$(dirname "$0")/check_lib.sh"
 
 # field: line through the office, CSV header and a picture.
 check field_line 0 "$bin" field --scenario "$src/examples/office.yaml" --line 2,3:4,3 --out "$work/line"
