@@ -6,6 +6,10 @@
 Runs BM_Episode_* of BASE and NEW alternately, `rounds` times (BASE, NEW, BASE, NEW, ...), so
 both see the same machine load; prints per benchmark the episodes/s of each round, the ratio
 NEW / BASE of each round and the median ratio. Read the ratios, not the absolute rates.
+
+Caveat: each binary runs as many episodes as fit in --min-time, so a much faster NEW runs more
+(and other) episodes than BASE, and episodes differ up to 10x in length. For a speed-up between
+builds of very different speed use bench/compare_simulate_cpu.py, which times the same episodes.
 """
 import argparse
 import json

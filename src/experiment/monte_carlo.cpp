@@ -31,7 +31,7 @@ std::shared_ptr<const Floor> make_floor(const Scenario& s) {
   world::FloorPlan plan = make_floor_plan(s);
   const double resolution = s.world.map_resolution_m > 0 ? s.world.map_resolution_m : 0.1;
   world::GridPlanner planner(world::make_costmap(plan, resolution, s.robot.radius_m + kNavigationMargin_m));
-  auto floor = std::make_shared<const Floor>(Floor{std::move(plan), std::move(planner)});
+  auto floor = std::make_shared<Floor>(Floor{std::move(plan), std::move(planner), {}});
   // Every seek node must be reachable: a path from the start to within the success radius.
   const Vec2 start = s.robot.start.head<2>();
   for (std::size_t i = 0; i < s.channel.nodes.size(); ++i) {
@@ -39,7 +39,9 @@ std::shared_ptr<const Floor> make_floor(const Scenario& s) {
     const bool sought = std::find(s.objective.nodes.begin(), s.objective.nodes.end(), node.name) !=
                         s.objective.nodes.end();
     if (!sought) continue;
-    if (!floor->planner.geodesic_to_disc_m(start, node.position.head<2>(), s.success_radius_m))
+    const auto geodesic = floor->planner.geodesic_to_disc_m(start, node.position.head<2>(), s.success_radius_m);
+    floor->seek_geodesics_m.emplace_back(node.position.head<2>(), geodesic);
+    if (!geodesic)
       throw ConfigError(i < s.node_position_at.size() ? s.node_position_at[i].first : s.source,
                         i < s.node_position_at.size() ? s.node_position_at[i].second : 0,
                         "nodes[" + std::to_string(i) + "].position",
@@ -101,6 +103,7 @@ seek::EpisodeOptions episode_options(const Scenario& s, const radio::Channel& ch
   o.continuous.follow_limit_m = c.follow_limit_m;
   o.continuous.fit_peak = s.objective.kind == ObjectiveSpec::Kind::kSeek && c.fit_peak;
   o.continuous.peak_core_radii_m = c.peak_core_radii_m;  // the robot's assumption, not the world's
+  o.continuous.tracked_fit = c.tracked_fit;
   o.continuous.decorrelation_m = channel.wavelength_m() / 2.0;
   o.continuous.packet_rate_hz = s.measurement.packet_rate_hz;
   o.continuous.time_budget_s = s.taxis.time_budget_s;
@@ -116,6 +119,15 @@ double segment_distance(const Vec3& a, const Vec3& b, const Vec3& p, double* t) 
   const double len2 = d.squaredNorm();
   *t = len2 > 0 ? std::clamp((p - a).dot(d) / len2, 0.0, 1.0) : 0.0;
   return (a + *t * d - p).norm();
+}
+
+
+// The planner's geodesic from robot.start to within success_radius_m of `target`: make_floor's
+// where the target is a seek node (the same query, the same answer), else planned now.
+std::optional<double> geodesic_from_start(const Scenario& s, const Floor& floor, const Vec2& target) {
+  for (const auto& [node, geodesic] : floor.seek_geodesics_m)
+    if (node == target) return geodesic;
+  return floor.planner.geodesic_to_disc_m(s.robot.start.head<2>(), target, s.success_radius_m);
 }
 
 }  // namespace
@@ -149,8 +161,7 @@ EpisodeResult run_scenario_episode(const Scenario& s, std::uint64_t master_seed,
   r.seed = seed;
   r.success_radius_m = s.success_radius_m;
   r.straight_m = (to_vec3(from_vec3(s.robot.start, s.world.dimensions)) - optimum).norm();
-  r.geodesic_m = floor.planner.geodesic_to_disc_m(s.robot.start.head<2>(), optimum.head<2>(), s.success_radius_m)
-                     .value_or(std::numeric_limits<double>::infinity());
+  r.geodesic_m = geodesic_from_start(s, floor, optimum.head<2>()).value_or(std::numeric_limits<double>::infinity());
   if (s.world.dimensions == 3) {
     // The planner works in x-y; the height to climb or descend adds in quadrature (a lower bound).
     const double dz = std::max(0.0, std::abs(optimum.z() - s.robot.start.z()) - s.success_radius_m);

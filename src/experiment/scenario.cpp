@@ -361,6 +361,7 @@ void read_taxis(const MapReader& top, Scenario& s) {
     c.check("min_prominence_db", cs.min_prominence_db >= 0.0, "must be >= 0 dB (0 = no peak check)");
     cs.escape_m = c.number("escape_m", cs.escape_m);
     cs.fit_peak = c.boolean("fit_peak", cs.fit_peak);
+    cs.tracked_fit = c.boolean("tracked_fit", cs.tracked_fit);
     if (c.has("peak_core_radii_m")) cs.peak_core_radii_m = c.number_list("peak_core_radii_m");
     c.check("peak_core_radii_m", !cs.peak_core_radii_m.empty() && cs.peak_core_radii_m.size() <= 16,
             "must list 1 to 16 radii");

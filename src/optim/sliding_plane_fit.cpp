@@ -5,68 +5,106 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <stdexcept>
+
+#include "rftaxis/core/simd.hpp"
 
 namespace rftaxis::optim {
 
-namespace {
-// The (p + 1) x (p + 1) normal equations at most: fixed capacity, no heap.
-constexpr int kMaxUnknowns = kMaxSpatialDim + 1;
-using Small = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor, kMaxUnknowns, kMaxUnknowns>;
-using SmallVector = Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, kMaxUnknowns, 1>;
-using Spatial = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor, kMaxSpatialDim, kMaxSpatialDim>;
-// Two doubles as one value (GNU vector extension; one SSE2 register): lane sums in a fixed order.
-using Lanes2 = double __attribute__((vector_size(16)));
-inline void load2(Lanes2& v, const double* p) { std::memcpy(&v, p, sizeof v); }
+namespace detail {
+// The plane y = c + g . (x - centroid) a tracking pass starts from, and the band [lo, hi] its
+// median |residual| is sought in: with it, weight_deficit also computes every |r_j| into abs_r
+// (instead of reading them) and counts those below lo and not above hi, in the same loop.
+struct PassPlane {
+  double c = 0.0;
+  std::array<double, kMaxSpatialDim> g{};
+  double lo = 0.0, hi = 0.0;
+  std::size_t below = 0, not_above = 0;  // out
+};
 
-// |y_j - c - g . (x_j - centroid)| for every sample (three axes; unused ones hold zeros).
-void absolute_residuals(const double* x0, const double* x1, const double* x2, const double* y, std::size_t n, double c,
-                        const std::array<double, kMaxSpatialDim>& g, const std::array<double, kMaxSpatialDim>& centroid,
-                        double* out) {
-  for (std::size_t j = 0; j < n; ++j)
-    out[j] =
-        std::abs(y[j] - c - g[0] * (x0[j] - centroid[0]) - g[1] * (x1[j] - centroid[1]) - g[2] * (x2[j] - centroid[2]));
-}
+}  // namespace detail
+
+namespace {
+using detail::PassPlane;
+using Spatial = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor, kMaxSpatialDim, kMaxSpatialDim>;
+// Four doubles as one value (core/simd.hpp): lane sums in a fixed order, the same bits in the
+// SSE2 and the AVX2 clone of each loop.
+using simd::combine4;
+using simd::Lanes4;
+using simd::load4;
+using simd::store4;
+using Counts4 = long __attribute__((vector_size(32)));  // a comparison gives -1 (true) or 0 per lane
 
 // The Huber weight deficit of the samples: with lack_j = max(0, 1 - k / |r_j|) (0 where
 // |r_j| <= k), the sums of lack, lack y, lack u_i, lack y u_i and lack u_i u_m (u = x - centroid),
-// in that order (u_i u_m at 2 + 2P + the index of (i, m <= i) in the lower triangle), in two lanes
-// each (P accumulators a pass fit in the registers for P = 2; 3 spills a little).
+// in that order (u_i u_m at 2 + 2P + the index of (i, m <= i) in the lower triangle), in four lanes
+// each (the accumulators of a pass fit in AVX2's 16 registers for P = 2; 3 spills a little).
 template <int P>
 constexpr int deficit_sums() {
   return 2 + 2 * P + P * (P + 1) / 2;
 }
 template <int P>
-void weight_deficit(const double* const* x, const double* y, const double* abs_r, std::size_t n, double k,
-                    const std::array<double, kMaxSpatialDim>& centroid, double* out) {
+[[gnu::always_inline]] inline void weight_deficit(const double* const* x, const double* y, double* abs_r,
+                                                  std::size_t n, double k,
+                                                  const std::array<double, kMaxSpatialDim>& centroid, double* out,
+                                                  PassPlane* plane) {
   constexpr int kSums = deficit_sums<P>();
-  const Lanes2 zero = {0, 0}, one = {1, 1}, kk = {k, k};
-  Lanes2 c[P];
-  for (int i = 0; i < P; ++i) c[i] = Lanes2{centroid[i], centroid[i]};
-  Lanes2 s[kSums];
+  const Lanes4 zero = {0, 0, 0, 0}, one = {1, 1, 1, 1}, kk = {k, k, k, k};
+  Lanes4 c[P], g[P], c0 = zero, lo = zero, hi = zero;
+  for (int i = 0; i < P; ++i) c[i] = Lanes4{centroid[i], centroid[i], centroid[i], centroid[i]};
+  if (plane != nullptr) {
+    for (int i = 0; i < P; ++i) g[i] = Lanes4{plane->g[i], plane->g[i], plane->g[i], plane->g[i]};
+    c0 = Lanes4{plane->c, plane->c, plane->c, plane->c};
+    lo = Lanes4{plane->lo, plane->lo, plane->lo, plane->lo};
+    hi = Lanes4{plane->hi, plane->hi, plane->hi, plane->hi};
+  }
+  Counts4 below = {0, 0, 0, 0}, not_above = {0, 0, 0, 0};
+  Lanes4 s[kSums];
   for (auto& v : s) v = zero;
-  const std::size_t whole = n / 2 * 2;
-  for (std::size_t j = 0; j < whole; j += 2) {
-    Lanes2 r, v, u[P];
-    load2(r, abs_r + j), load2(v, y + j);
-    for (int i = 0; i < P; ++i) load2(u[i], x[i] + j), u[i] -= c[i];
-    Lanes2 lack = one - kk / r;
+  const std::size_t whole = n / 4 * 4;
+  for (std::size_t j = 0; j < whole; j += 4) {
+    Lanes4 r, v, u[P];
+    load4(v, y + j);
+    for (int i = 0; i < P; ++i) load4(u[i], x[i] + j), u[i] -= c[i];
+    if (plane != nullptr) {
+      r = v - c0;
+      for (int i = 0; i < P; ++i) r -= g[i] * u[i];
+      r = r < zero ? -r : r;
+      store4(abs_r + j, r);
+      below -= r < lo;
+      not_above -= r <= hi;
+    } else {
+      load4(r, abs_r + j);
+    }
+    Lanes4 lack = one - kk / r;
     lack = lack > zero ? lack : zero;
     s[0] += lack;
     s[1] += lack * v;
     int t = 2 + 2 * P;
     for (int i = 0; i < P; ++i) {
-      const Lanes2 lu = lack * u[i];
+      const Lanes4 lu = lack * u[i];
       s[2 + i] += lu;
       s[2 + P + i] += lu * v;
       for (int m = 0; m <= i; ++m) s[t++] += lu * u[m];
     }
   }
-  for (int a = 0; a < kSums; ++a) out[a] = s[a][0] + s[a][1];
+  for (int a = 0; a < kSums; ++a) out[a] = combine4(s[a]);
+  if (plane != nullptr) {
+    plane->below = static_cast<std::size_t>((below[0] + below[1]) + (below[2] + below[3]));
+    plane->not_above = static_cast<std::size_t>((not_above[0] + not_above[1]) + (not_above[2] + not_above[3]));
+  }
   for (std::size_t j = whole; j < n; ++j) {
-    const double lack = std::max(0.0, 1.0 - k / abs_r[j]);
     double u[P];
     for (int i = 0; i < P; ++i) u[i] = x[i][j] - centroid[i];
+    if (plane != nullptr) {
+      double r = y[j] - plane->c;
+      for (int i = 0; i < P; ++i) r -= plane->g[i] * u[i];
+      abs_r[j] = std::abs(r);
+      plane->below += abs_r[j] < plane->lo ? 1 : 0;
+      plane->not_above += abs_r[j] <= plane->hi ? 1 : 0;
+    }
+    const double lack = std::max(0.0, 1.0 - k / abs_r[j]);
     out[0] += lack;
     out[1] += lack * y[j];
     int t = 2 + 2 * P;
@@ -78,38 +116,96 @@ void weight_deficit(const double* const* x, const double* y, const double* abs_r
   }
 }
 
-// The element of rank k (0-based, as std::nth_element puts at k) of v, given a guess [lo, hi] of
-// where it lies: a pass the compiler vectorises counts the elements below lo and inside; when rank
-// k falls inside, only those few are gathered and selected from, otherwise all of v. The same
-// value either way (an order statistic does not depend on how it is found).
-double select_rank(const std::vector<double>& v, std::size_t k, double lo, double hi, std::vector<double>& scratch) {
-  const std::size_t n = v.size();
-  // Two lanes: a comparison gives -1 (true) or 0 per lane.
-  using Counts2 = long __attribute__((vector_size(16)));
-  const Lanes2 lo2 = {lo, lo}, hi2 = {hi, hi};
-  Counts2 below2 = {0, 0}, not_above2 = {0, 0};
-  const std::size_t whole = n / 2 * 2;
-  for (std::size_t j = 0; j < whole; j += 2) {
-    Lanes2 x;
-    load2(x, v.data() + j);
-    below2 -= x < lo2;
-    not_above2 -= x <= hi2;
-  }
-  long below = below2[0] + below2[1], not_above = not_above2[0] + not_above2[1];
-  for (std::size_t j = whole; j < n; ++j) below += v[j] < lo ? 1 : 0, not_above += v[j] <= hi ? 1 : 0;
-  const auto rank = static_cast<long>(k);
+// The loop for each dimension, in an SSE2 and an AVX2 copy.
+RFTAXIS_SIMD_CLONES
+void weight_deficit_1(const double* const* x, const double* y, double* abs_r, std::size_t n, double k,
+                      const std::array<double, kMaxSpatialDim>& centroid, double* out, PassPlane* plane) {
+  weight_deficit<1>(x, y, abs_r, n, k, centroid, out, plane);
+}
+RFTAXIS_SIMD_CLONES
+void weight_deficit_2(const double* const* x, const double* y, double* abs_r, std::size_t n, double k,
+                      const std::array<double, kMaxSpatialDim>& centroid, double* out, PassPlane* plane) {
+  weight_deficit<2>(x, y, abs_r, n, k, centroid, out, plane);
+}
+RFTAXIS_SIMD_CLONES
+void weight_deficit_3(const double* const* x, const double* y, double* abs_r, std::size_t n, double k,
+                      const std::array<double, kMaxSpatialDim>& centroid, double* out, PassPlane* plane) {
+  weight_deficit<3>(x, y, abs_r, n, k, centroid, out, plane);
+}
+
+// The element of rank n / 2 (as std::nth_element puts there) of abs_r, given how many lie below lo
+// and not above hi: when the rank falls inside [lo, hi], only those few are gathered (without a
+// branch) and selected from, otherwise all of them. The same value either way (an order statistic
+// does not depend on how it is found).
+double median_of(const double* abs_r, std::size_t n, double lo, double hi, std::size_t below, std::size_t not_above,
+                 std::vector<double>& scratch) {
+  const std::size_t rank = n / 2;
   if (below <= rank && rank < not_above) {
     std::size_t inside = 0;
-    for (std::size_t j = 0; j < n; ++j)
-      if (v[j] >= lo && v[j] <= hi) scratch[inside++] = v[j];
-    const auto at = scratch.begin() + (rank - below);
+    for (std::size_t j = 0; j < n; ++j) {
+      scratch[inside] = abs_r[j];
+      inside += (abs_r[j] >= lo) & (abs_r[j] <= hi) ? 1 : 0;
+    }
+    const auto at = scratch.begin() + static_cast<std::ptrdiff_t>(rank - below);
     std::nth_element(scratch.begin(), at, scratch.begin() + static_cast<std::ptrdiff_t>(inside));
     return *at;
   }
-  std::copy(v.begin(), v.end(), scratch.begin());
-  const auto at = scratch.begin() + rank;
-  std::nth_element(scratch.begin(), at, scratch.end());
+  std::copy(abs_r, abs_r + n, scratch.begin());
+  const auto at = scratch.begin() + static_cast<std::ptrdiff_t>(rank);
+  std::nth_element(scratch.begin(), at, scratch.begin() + static_cast<std::ptrdiff_t>(n));
   return *at;
+}
+
+// |r_j| = |y_j - c - g . (x_j - centroid)| of every sample into abs_r (three axes; unused ones hold
+// zeros), and the element of rank n / 2 (as std::nth_element puts there) of them, given a guess
+// [lo, hi] of where it lies: the residual loop (four lanes) also counts the residuals below lo and
+// inside; when the rank falls inside, only those few are gathered (without a branch) and selected
+// from, otherwise all of them. The same value either way (an order statistic does not depend on
+// how it is found).
+RFTAXIS_SIMD_CLONES
+double residuals_and_median(const double* x0, const double* x1, const double* x2, const double* y, std::size_t n,
+                            double c, const std::array<double, kMaxSpatialDim>& g,
+                            const std::array<double, kMaxSpatialDim>& centroid, double lo, double hi, double* abs_r,
+                            std::vector<double>& scratch) {
+  const auto splat = [](double v) {
+    Lanes4 out = {v, v, v, v};
+    return out;
+  };
+  const Lanes4 lo4 = splat(lo), hi4 = splat(hi), c4 = splat(c), zero = splat(0.0);
+  const Lanes4 g0 = splat(g[0]), g1 = splat(g[1]), g2 = splat(g[2]);
+  const Lanes4 m0 = splat(centroid[0]), m1 = splat(centroid[1]), m2 = splat(centroid[2]);
+  Counts4 below4 = {0, 0, 0, 0}, not_above4 = {0, 0, 0, 0};
+  const std::size_t whole = n / 4 * 4;
+  for (std::size_t j = 0; j < whole; j += 4) {
+    Lanes4 a, b, d, v;
+    load4(a, x0 + j), load4(b, x1 + j), load4(d, x2 + j), load4(v, y + j);
+    Lanes4 r = v - c4 - g0 * (a - m0) - g1 * (b - m1) - g2 * (d - m2);
+    r = r < zero ? -r : r;
+    store4(abs_r + j, r);
+    below4 -= r < lo4;
+    not_above4 -= r <= hi4;
+  }
+  auto below = static_cast<std::size_t>((below4[0] + below4[1]) + (below4[2] + below4[3]));
+  auto not_above = static_cast<std::size_t>((not_above4[0] + not_above4[1]) + (not_above4[2] + not_above4[3]));
+  for (std::size_t j = whole; j < n; ++j) {
+    abs_r[j] =
+        std::abs(y[j] - c - g[0] * (x0[j] - centroid[0]) - g[1] * (x1[j] - centroid[1]) - g[2] * (x2[j] - centroid[2]));
+    below += abs_r[j] < lo ? 1 : 0;
+    not_above += abs_r[j] <= hi ? 1 : 0;
+  }
+  return median_of(abs_r, n, lo, hi, below, not_above, scratch);
+}
+
+// The smallest eigenvalue of a symmetric p x p scatter (p <= 3): closed form for p <= 2 (the
+// ground robot's every control step), Eigen's solver for 3.
+template <class Matrix>
+double smallest_eigenvalue(const Matrix& a) {
+  if (a.rows() == 1) return a(0, 0);
+  if (a.rows() == 2) {
+    const double mean = 0.5 * (a(0, 0) + a(1, 1)), half_gap = 0.5 * (a(0, 0) - a(1, 1));
+    return mean - std::hypot(half_gap, a(0, 1));
+  }
+  return Eigen::SelfAdjointEigenSolver<Matrix>(a, Eigen::EigenvaluesOnly).eigenvalues().minCoeff();
 }
 
 }  // namespace
@@ -145,6 +241,7 @@ void SlidingPlaneFit::push_back(const VecN& position, double value) {
   value_.push_back(value);
   add(x.data(), value, 1.0);
   ++updates_;
+  ++since_warm_;
 }
 
 void SlidingPlaneFit::pop_front() {
@@ -154,7 +251,8 @@ void SlidingPlaneFit::pop_front() {
   add(x.data(), value_.front(), -1.0);
   value_.pop_front();
   ++updates_;
-  if (empty()) sums_ = Moments{};
+  ++since_warm_;
+  if (empty()) sums_ = Moments{}, warm_ = false;
 }
 
 void SlidingPlaneFit::clear() {
@@ -162,6 +260,7 @@ void SlidingPlaneFit::clear() {
   value_.clear();
   sums_ = Moments{};
   updates_ = 0;
+  warm_ = false;
 }
 
 // The sums afresh, about the window's centroid.
@@ -188,16 +287,19 @@ std::optional<PlaneFit> SlidingPlaneFit::fit() {
   return out;
 }
 
-bool SlidingPlaneFit::fit_into(PlaneFit& out) {
+// The window's centroid, the unweighted normal equations of (c, g) about it and the degeneracy
+// check, from the running sums alone.
+bool SlidingPlaneFit::prepare(Prepared& w) {
   const std::size_t count = size();
   const int p = p_;
   if (count == 0 || count < static_cast<std::size_t>(p) + 2) return false;
   if (updates_ >= count) resum();  // the window has turned over since the last exact sums
   const double n = static_cast<double>(count);
-
+  w.count = count;
   // Unweighted sums about the centroid: sum u u' and sum y u (u = x - centroid; sum u = 0).
-  std::array<double, kMaxSpatialDim> m{}, centroid{};
-  for (int i = 0; i < p; ++i) m[i] = sums_.d[i] / n, centroid[i] = anchor_[i] + m[i];
+  std::array<double, kMaxSpatialDim> m{};
+  w.centroid = {};
+  for (int i = 0; i < p; ++i) m[i] = sums_.d[i] / n, w.centroid[i] = anchor_[i] + m[i];
   Spatial uu(p, p);
   SmallVector yu(p);
   for (int i = 0; i < p; ++i) {
@@ -205,73 +307,143 @@ bool SlidingPlaneFit::fit_into(PlaneFit& out) {
     for (int k = 0; k < p; ++k) uu(i, k) = sums_.dd[i][k] - sums_.d[i] * m[k];
   }
   const Spatial scatter = uu / n;
-  const double min_eig =
-      Eigen::SelfAdjointEigenSolver<Spatial>(scatter, Eigen::EigenvaluesOnly).eigenvalues().minCoeff();
-  if (!(min_eig > options_.min_spread2)) return false;
-
-  // The unweighted normal equations of (c, g); each pass subtracts its weight deficit.
-  Small full = Small::Zero(p + 1, p + 1);
-  SmallVector full_rhs(p + 1);
-  full(0, 0) = n;
-  full.bottomRightCorner(p, p) = uu;
-  full_rhs[0] = sums_.y;
-  full_rhs.tail(p) = yu;
-
-  const double* x0 = axis_[0].begin();
-  const double* x1 = axis_[1].begin();
-  const double* x2 = axis_[2].begin();
-  const double* y = value_.begin();
-  if (median_guess_.size() < static_cast<std::size_t>(options_.robust_iterations) + 1)
-    median_guess_.resize(static_cast<std::size_t>(options_.robust_iterations) + 1, 0.0);
-  Small normal = full;
-  SmallVector rhs = full_rhs, beta(p + 1);
+  w.min_eig = smallest_eigenvalue(scatter);
+  if (!(w.min_eig > options_.min_spread2)) return false;
+  // The unweighted normal equations of (c, g); a Huber pass subtracts its weight deficit.
+  w.full = Small::Zero(p + 1, p + 1);
+  w.full_rhs.resize(p + 1);
+  w.full(0, 0) = n;
+  w.full.bottomRightCorner(p, p) = uu;
+  w.full_rhs[0] = sums_.y;
+  w.full_rhs.tail(p) = yu;
   abs_residuals_.resize(count);
   select_.resize(count);
+  return true;
+}
+
+// The normal equations less the weight deficit d (as weight_deficit lays it out).
+void SlidingPlaneFit::subtract_deficit(const Prepared& w, const double* d, Small& normal, SmallVector& rhs) const {
+  const int p = p_;
+  Small deficit(p + 1, p + 1);
+  SmallVector deficit_rhs(p + 1);
+  deficit(0, 0) = d[0];
+  deficit_rhs[0] = d[1];
+  int t = 2 + 2 * p;
+  for (int i = 0; i < p; ++i) {
+    deficit(0, 1 + i) = deficit(1 + i, 0) = d[2 + i];
+    deficit_rhs[1 + i] = d[2 + p + i];
+    for (int a = 0; a <= i; ++a, ++t) deficit(1 + i, 1 + a) = deficit(1 + a, 1 + i) = d[t];
+  }
+  normal = w.full - deficit;
+  rhs = w.full_rhs - deficit_rhs;
+}
+
+// The weight deficit of the window's samples for residuals abs_residuals_ and threshold k (with
+// `plane`: the residuals of that plane, computed into abs_residuals_ in the same loop).
+void SlidingPlaneFit::deficit_sums_of(const Prepared& w, double k, double* d, PassPlane* plane) {
+  const double* axes[kMaxSpatialDim] = {axis_[0].begin(), axis_[1].begin(), axis_[2].begin()};
+  const double* y = value_.begin();
+  double* r = abs_residuals_.data();
+  if (p_ == 1) weight_deficit_1(axes, y, r, w.count, k, w.centroid, d, plane);
+  if (p_ == 2) weight_deficit_2(axes, y, r, w.count, k, w.centroid, d, plane);
+  if (p_ == 3) weight_deficit_3(axes, y, r, w.count, k, w.centroid, d, plane);
+}
+
+// |residual| of every sample against the plane (c at the centroid, g), into abs_residuals_, and
+// their median, sought first within 3 % of `guess` (updated).
+double SlidingPlaneFit::median_abs_residual(const Prepared& w, double c, const std::array<double, kMaxSpatialDim>& g,
+                                            double& guess) {
+  guess = residuals_and_median(axis_[0].begin(), axis_[1].begin(), axis_[2].begin(), value_.begin(), w.count, c, g,
+                               w.centroid, 0.97 * guess, 1.03 * guess, abs_residuals_.data(), select_);
+  return guess;
+}
+
+void SlidingPlaneFit::finish(const Prepared& w, const Eigen::LDLT<Small>& normal, const SmallVector& beta, double scale,
+                             PlaneFit& out) const {
+  const int p = p_;
+  // The gradient block of the inverse: the solves for the gradient's unit vectors only.
+  const Small gradient_columns = normal.solve(Small::Identity(p + 1, p + 1).rightCols(p));
+  out.gradient = beta.tail(p);
+  out.covariance = scale * scale * gradient_columns.bottomRows(p);
+  out.intercept = beta[0];
+  out.centroid.resize(p);
+  for (int i = 0; i < p; ++i) out.centroid[i] = w.centroid[i];
+  out.residual_scale = scale;
+  out.min_spread2 = w.min_eig;
+  out.samples = static_cast<int>(w.count);
+}
+
+bool SlidingPlaneFit::fit_into(PlaneFit& out) {
+  Prepared w;
+  if (!prepare(w)) return false;
+  const int p = p_;
+  if (median_guess_.size() < static_cast<std::size_t>(options_.robust_iterations) + 1)
+    median_guess_.resize(static_cast<std::size_t>(options_.robust_iterations) + 1, 0.0);
+  Small normal = w.full;
+  SmallVector rhs = w.full_rhs, beta(p + 1);
+  Eigen::LDLT<Small> ldlt(p + 1);
   double scale = 0.0;
   for (int it = 0; it <= options_.robust_iterations; ++it) {
-    const Eigen::LDLT<Small> ldlt(normal);
+    ldlt.compute(normal);
     beta = ldlt.solve(rhs);
     // Every residual, for the scale (axes beyond p hold zeros: their terms are exactly 0).
     std::array<double, kMaxSpatialDim> g{};
     for (int i = 0; i < p; ++i) g[i] = beta[1 + i];
-    absolute_residuals(x0, x1, x2, y, count, beta[0], g, centroid, abs_residuals_.data());
     // robust_scale: 1.4826 times the median, sought first within 3 % of this pass's last one.
-    double& guess = median_guess_[static_cast<std::size_t>(it)];
-    const double median = select_rank(abs_residuals_, count / 2, 0.97 * guess, 1.03 * guess, select_);
-    guess = median;
-    scale = 1.4826 * median;
+    scale = 1.4826 * median_abs_residual(w, beta[0], g, median_guess_[static_cast<std::size_t>(it)]);
     if (it == options_.robust_iterations || scale <= 0.0) break;
     // Huber: w_j = k / |r_j| where |r_j| > k; the deficit 1 - w_j of those samples comes off.
     double d[deficit_sums<kMaxSpatialDim>()] = {};
-    const double* axes[kMaxSpatialDim] = {x0, x1, x2};
-    const double k = options_.huber_k * scale;
-    if (p == 1) weight_deficit<1>(axes, y, abs_residuals_.data(), count, k, centroid, d);
-    if (p == 2) weight_deficit<2>(axes, y, abs_residuals_.data(), count, k, centroid, d);
-    if (p == 3) weight_deficit<3>(axes, y, abs_residuals_.data(), count, k, centroid, d);
-    Small deficit(p + 1, p + 1);
-    SmallVector deficit_rhs(p + 1);
-    deficit(0, 0) = d[0];
-    deficit_rhs[0] = d[1];
-    int t = 2 + 2 * p;
-    for (int i = 0; i < p; ++i) {
-      deficit(0, 1 + i) = deficit(1 + i, 0) = d[2 + i];
-      deficit_rhs[1 + i] = d[2 + p + i];
-      for (int a = 0; a <= i; ++a, ++t) deficit(1 + i, 1 + a) = deficit(1 + a, 1 + i) = d[t];
-    }
-    normal = full - deficit;
-    rhs = full_rhs - deficit_rhs;
+    deficit_sums_of(w, options_.huber_k * scale, d);
+    subtract_deficit(w, d, normal, rhs);
   }
   if (!beta.allFinite()) return false;
-  const Small inverse = Eigen::LDLT<Small>(normal).solve(Small::Identity(p + 1, p + 1));
-  out.gradient = beta.tail(p);
-  out.covariance = scale * scale * inverse.bottomRightCorner(p, p);
-  out.intercept = beta[0];
-  out.centroid.resize(p);
-  for (int i = 0; i < p; ++i) out.centroid[i] = centroid[i];
-  out.residual_scale = scale;
-  out.min_spread2 = min_eig;
-  out.samples = static_cast<int>(count);
+  finish(w, ldlt, beta, scale, out);
   return true;
+}
+
+bool SlidingPlaneFit::track_into(PlaneFit& out) {
+  const bool cold = !warm_ || since_warm_ * 2 > size();
+  if (cold) {
+    if (!fit_into(out)) return false;
+    remember(out);
+    return true;
+  }
+  Prepared w;
+  if (!prepare(w)) return false;
+  const int p = p_;
+  // The last tracked plane, its intercept carried to this window's centroid, and its scale.
+  double c = warm_intercept_, scale = warm_scale_;
+  std::array<double, kMaxSpatialDim> g{};
+  for (int i = 0; i < p; ++i) g[i] = warm_gradient_[i], c += g[i] * (w.centroid[i] - warm_centroid_[i]);
+  // One Huber pass in one loop over the window: the weights of the plane's residuals at its scale
+  // (none below one without a scale), and those residuals' median (a guess for the next step's).
+  PassPlane plane{c, g, 0.97 * track_guess_, 1.03 * track_guess_};
+  double d[deficit_sums<kMaxSpatialDim>()] = {};
+  const double k = scale > 0.0 ? options_.huber_k * scale : std::numeric_limits<double>::infinity();
+  deficit_sums_of(w, k, d, &plane);
+  track_guess_ = median_of(abs_residuals_.data(), w.count, plane.lo, plane.hi, plane.below, plane.not_above, select_);
+  Small normal;
+  SmallVector rhs;
+  subtract_deficit(w, d, normal, rhs);
+  const Eigen::LDLT<Small> ldlt(normal);
+  const SmallVector beta = ldlt.solve(rhs);
+  if (!beta.allFinite()) return false;
+  c = beta[0];
+  for (int i = 0; i < p; ++i) g[i] = beta[1 + i];
+  // The scale of the new plane's residuals (the reported one, and the next step's).
+  scale = 1.4826 * median_abs_residual(w, c, g, final_guess_);
+  finish(w, ldlt, beta, scale, out);
+  remember(out);
+  return true;
+}
+
+void SlidingPlaneFit::remember(const PlaneFit& fit) {
+  warm_ = true;
+  since_warm_ = 0;
+  warm_intercept_ = fit.intercept;
+  warm_scale_ = fit.residual_scale;
+  for (int i = 0; i < p_; ++i) warm_gradient_[i] = fit.gradient[i], warm_centroid_[i] = fit.centroid[i];
 }
 
 }  // namespace rftaxis::optim

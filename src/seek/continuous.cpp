@@ -549,7 +549,8 @@ bool ContinuousTaxis::orbit() {
 // Fit a plane to the window and turn toward its gradient at the bounded rate (no usable fit: hold
 // the heading). While seeking, the fit also says whether the robot has passed the optimum.
 void ContinuousTaxis::fit_and_steer() {
-  if (!window_.fit_into(fit_) || !fit_.gradient.allFinite() || !(fit_.gradient.norm() > 0.0)) return;
+  const bool fitted = o_.tracked_fit ? window_.track_into(fit_) : window_.fit_into(fit_);
+  if (!fitted || !fit_.gradient.allFinite() || !(fit_.gradient.norm() > 0.0)) return;
   const VecN desired = ascend_ * fit_.gradient / fit_.gradient.norm();
   if (mode_ == Mode::kSeek) count_passes(fit_);
   heading_ = turn_toward(heading_, desired, o_.max_turn_rate_radps * o_.control_period_s);

@@ -143,23 +143,96 @@ double residual(const Sample& s, const VecN& q, const SmallVector& beta, double 
   return s.value - model;
 }
 
+// Calls f(q) for every q on the grid {centre + step * i}, |i_k| <= half, with |q| <= limit.
+template <class F>
+void for_each_grid_point(const VecN& centre, double step, int half, double limit, F&& f) {
+  const int p = static_cast<int>(centre.size());
+  std::array<int, kMaxSpatialDim> idx{};
+  for (int i = 0; i < p; ++i) idx[static_cast<std::size_t>(i)] = -half;
+  for (;;) {
+    VecN q = centre;
+    for (int i = 0; i < p; ++i) q[i] += step * idx[static_cast<std::size_t>(i)];
+    if (q.norm() <= limit + 1e-12) f(q);
+    int i = 0;
+    while (i < p && ++idx[static_cast<std::size_t>(i)] > half) idx[static_cast<std::size_t>(i++)] = -half;
+    if (i == p) break;
+  }
+}
+
 // Best q on the grid {centre + step * i}, |i_k| <= half, |q| <= limit, for core s.
 VecN search(Columns& c, const Normal& fixed, const VecN& centre, double step, int half, double limit, double core_m,
             Trial& best, VecN best_q) {
-  const int p = static_cast<int>(centre.size());
-  std::vector<int> idx(p, -half);
-  for (;;) {
-    VecN q = centre;
-    for (int i = 0; i < p; ++i) q[i] += step * idx[i];
-    if (q.norm() <= limit + 1e-12) {
-      const Trial t = solve_at(c, fixed, q, core_m);
-      if (t.cost < best.cost) best = t, best_q = q;
-    }
-    int i = 0;
-    while (i < p && ++idx[i] > half) idx[i++] = -half;
-    if (i == p) break;
-  }
+  for_each_grid_point(centre, step, half, limit, [&](const VecN& q) {
+    const Trial t = solve_at(c, fixed, q, core_m);
+    if (t.cost < best.cost) best = t, best_q = q;
+  });
   return best_q;
+}
+
+// The grid {centre + step * i}, |i_k| <= half, re-centred on its best point until that point is
+// interior (a pattern search: it ends in a local minimum of the cost over the step-spaced grid
+// around `centre`), within |q| <= limit, for core s. At most 8 re-centrings.
+VecN local_search(Columns& c, const Normal& fixed, VecN centre, double step, int half, double limit, double core_m,
+                  Trial& best) {
+  const int p = static_cast<int>(centre.size());
+  for (int round = 0; round < 8; ++round) {
+    const Trial before = best;
+    const VecN q = search(c, fixed, centre, step, half, limit, core_m, best, centre);
+    bool edge = false;
+    for (int i = 0; i < p; ++i) edge = edge || std::abs(q[i] - centre[i]) > (half - 0.5) * step;
+    if (!edge || !(best.cost < before.cost)) return q;
+    centre = q;
+  }
+  return centre;
+}
+
+// The best (q, core) on the 0.25 m grid over the whole search ball, every core radius profiled.
+void coarse_search(Columns& c, const Normal& fixed, const PeakFitOptions& o, VecN& q, double& core, Trial& best) {
+  const double coarse = 0.25;
+  const int half = static_cast<int>(std::ceil(o.search_radius_m / coarse));
+  for (const double s : o.core_radii_m) {
+    const double before = best.cost;
+    q = search(c, fixed, VecN::Zero(static_cast<int>(q.size())), coarse, half, o.search_radius_m, s, best, q);
+    if (best.cost < before) core = s;
+  }
+}
+
+// The default search's coarse stage: every (q, core) of the 0.25 m grid is scored on at most
+// kCoarseSamples of the samples (evenly thinned), the kShortlist best are scored again on all of
+// them (`c`, `fixed`), and the best of those is the start of the refinement.
+constexpr std::size_t kCoarseSamples = 500;
+constexpr std::size_t kShortlist = 4;
+
+void shortlist_search(const std::vector<Sample>& near, Columns& c, const Normal& fixed, const PeakFitOptions& o,
+                      VecN& q, double& core, Trial& best) {
+  const int p = static_cast<int>(q.size());
+  const std::size_t stride = (near.size() + kCoarseSamples - 1) / kCoarseSamples;
+  std::vector<Sample> few;
+  for (std::size_t j = 0; j < near.size(); j += stride) few.push_back(near[j]);
+  Columns thin = columns_of(few, p);
+  std::fill(thin.weight.begin(), thin.weight.begin() + static_cast<std::ptrdiff_t>(few.size()), 1.0);
+  const Normal thin_fixed = fixed_part(few, std::vector<double>(few.size(), 1.0));
+  struct Candidate {
+    double cost;
+    VecN q;
+    double core;
+  };
+  std::vector<Candidate> shortlist;  // ascending cost, at most kShortlist
+  const double coarse = 0.25;
+  const int half = static_cast<int>(std::ceil(o.search_radius_m / coarse));
+  for (const double s : o.core_radii_m) {
+    for_each_grid_point(VecN::Zero(p), coarse, half, o.search_radius_m, [&](const VecN& at) {
+      const double cost = solve_at(thin, thin_fixed, at, s).cost;
+      if (!std::isfinite(cost) || (shortlist.size() == kShortlist && !(cost < shortlist.back().cost))) return;
+      if (shortlist.size() == kShortlist) shortlist.pop_back();
+      const auto pos = std::find_if(shortlist.begin(), shortlist.end(), [&](const Candidate& k) { return cost < k.cost; });
+      shortlist.insert(pos, Candidate{cost, at, s});
+    });
+  }
+  for (const auto& k : shortlist) {
+    const Trial t = solve_at(c, fixed, k.q, k.core);
+    if (t.cost < best.cost) best = t, q = k.q, core = k.core;
+  }
 }
 
 }  // namespace
@@ -189,20 +262,23 @@ std::optional<PeakFit> fit_log_distance_peak(std::span<const optim::PlaneSample>
   Trial best;
   double scale = 0.0, core = o.core_radii_m.front();
   for (int pass = 0; pass <= o.robust_iterations; ++pass) {
-    // Coarse to fine: 0.25 m over the whole ball for every core radius, then 5 cm and 1 cm
-    // around the best with its core.
     best = Trial{};
     const Normal fixed = fixed_part(near, w);
     std::copy(w.begin(), w.end(), columns.weight.begin());
-    const double coarse = 0.25;
-    const int half = static_cast<int>(std::ceil(o.search_radius_m / coarse));
-    for (const double s : o.core_radii_m) {
-      const double before = best.cost;
-      q = search(columns, fixed, VecN::Zero(p), coarse, half, o.search_radius_m, s, best, q);
-      if (best.cost < before) core = s;
+    if (o.full_search_every_pass) {
+      // The reference: 0.25 m over the whole ball for every core radius, then 5 cm and 1 cm
+      // around the best with its core, in every pass.
+      coarse_search(columns, fixed, o, q, core, best);
+      q = search(columns, fixed, q, 0.05, 5, o.search_radius_m, core, best, q);
+      q = search(columns, fixed, q, 0.01, 5, o.search_radius_m, core, best, q);
+    } else {
+      // The first pass shortlists cells and cores on at most kCoarseSamples of the samples (the
+      // 0.25 m grid resolves the first harmonic, not the fading) and picks among them on all of
+      // them; every pass then refines locally (a reweighting moves the minimum by centimetres).
+      if (pass == 0) shortlist_search(near, columns, fixed, o, q, core, best);
+      q = local_search(columns, fixed, q, 0.05, 3, o.search_radius_m, core, best);
+      q = local_search(columns, fixed, q, 0.01, 3, o.search_radius_m, core, best);
     }
-    q = search(columns, fixed, q, 0.05, 5, o.search_radius_m, core, best, q);
-    q = search(columns, fixed, q, 0.01, 5, o.search_radius_m, core, best, q);
     if (!std::isfinite(best.cost)) return std::nullopt;
     std::vector<double> r(near.size());
     for (std::size_t j = 0; j < near.size(); ++j) r[j] = std::abs(residual(near[j], q, best.beta, core));

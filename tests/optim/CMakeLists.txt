@@ -10,4 +10,5 @@ rftaxis_test(optim_test
     spall_quartic_test.cpp
     plane_fit_test.cpp
     sliding_plane_fit_test.cpp
+    tracked_plane_fit_test.cpp
   LIBS rftaxis::optim rftaxis::experiment)

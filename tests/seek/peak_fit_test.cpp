@@ -21,6 +21,7 @@
 
 #include <Eigen/LU>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <functional>
 #include <iostream>
@@ -173,6 +174,45 @@ TEST(PeakFit, FrozenMultipathLeavesTheFitUnbiased) {
     EXPECT_LT(std::abs(mean), 3.5 * sd / std::sqrt(n))
         << "axis " << axis << ": mean error " << mean << " m, s.d. " << sd << " m, seed " << seed;
   }
+}
+
+// The default search refines every reweighting pass locally (5 cm, then 1 cm, +-3 steps re-centred
+// until the best point is inside) where the reference searches the whole ball again. Under frozen
+// multipath, whose cost surface has local minima, it must be as accurate: over independent
+// realisations its mean squared position error at most 5 % above the reference's (the margin of
+// the CRB test's Huber efficiency) plus 3 standard errors of the paired difference.
+TEST(PeakFit, LocalRefinementIsAsAccurateAsTheFullSearch) {
+  const double lambda = 0.125;
+  radio::FadingSpec spec;
+  spec.model = radio::FadingSpec::Model::kMultipath;
+  const std::uint64_t seed = testing_seed(1216);
+  PeakFitOptions full = options();
+  full.full_search_every_pass = true;
+  std::vector<double> excess;  // squared error of the default search minus 1.05 x the reference's
+  double local2 = 0.0, full2 = 0.0;
+  for (int r = 0; r < 60; ++r) {
+    Rng rng(derive_seed(seed, static_cast<std::uint64_t>(r)));
+    const auto fading = radio::MultipathFading::realize(spec, lambda, 2, Vec3(-30, 0, 0), rng);
+    const auto samples = sampled([&](const Eigen::Vector2d& x) {
+      return law_db(x, kNode) + fading.gain_db(Vec3(x.x(), x.y(), 0)) + rng.normal(0.0, 2.0);
+    });
+    const auto a = fit_log_distance_peak(samples, kOrbit, options());
+    const auto b = fit_log_distance_peak(samples, kOrbit, full);
+    if (!a || !b) continue;
+    const double ea = (a->position - kNode).squaredNorm(), eb = (b->position - kNode).squaredNorm();
+    local2 += ea, full2 += eb;
+    excess.push_back(ea - 1.05 * eb);
+  }
+  ASSERT_GE(excess.size(), 54u) << "seed " << seed;
+  const auto n = static_cast<double>(excess.size());
+  double mean = 0.0, ss = 0.0;
+  for (const double d : excess) mean += d / n;
+  for (const double d : excess) ss += (d - mean) * (d - mean);
+  const double se = std::sqrt(ss / (n - 1) / n);
+  std::printf("rms position error: local refinement %.4f m, full search %.4f m (%d fits)\n", std::sqrt(local2 / n),
+              std::sqrt(full2 / n), static_cast<int>(n));
+  EXPECT_LT(mean, 3.0 * se) << "rms error local " << std::sqrt(local2 / n) << " m, full " << std::sqrt(full2 / n)
+                            << " m, seed " << seed;
 }
 
 TEST(PeakFit, NoFitWhenThePeakIsElsewhereOrThereIsNone) {

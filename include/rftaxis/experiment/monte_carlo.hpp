@@ -9,6 +9,8 @@
 #include <limits>
 #include <memory>
 #include <string>
+#include <optional>
+#include <utility>
 #include <vector>
 
 #include "rftaxis/experiment/scenario.hpp"
@@ -91,6 +93,9 @@ struct Trace {
 struct Floor {
   world::FloorPlan plan;
   world::GridPlanner planner;
+  /// planner.geodesic_to_disc_m from robot.start to within success_radius_m of each seek node
+  /// (make_floor checks them): the episodes' geodesic metric, where their optimum is that node.
+  std::vector<std::pair<Vec2, std::optional<double>>> seek_geodesics_m;
 };
 /// The navigation grid's clearance beyond the robot's radius [m] (covers the grid's own
 /// discretisation, half a cell diagonal, plus a little odometry drift).

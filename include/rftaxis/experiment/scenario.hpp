@@ -78,6 +78,7 @@ struct ContinuousSpec {
   bool fit_peak = true;
   /// The peak fit's near-field core radii [m]: the robot's own assumption (seek::PeakFitOptions).
   std::vector<double> peak_core_radii_m = {0.25, 0.5, 1.0, 2.0};
+  bool tracked_fit = false;  ///< one IRLS pass per control step (seek::ContinuousOptions::tracked_fit)
 };
 
 struct TaxisSpec {

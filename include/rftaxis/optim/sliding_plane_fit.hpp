@@ -12,6 +12,18 @@
 //    equations only where a weight is below one: the pass subtracts the weight deficit
 //    (1 - w_j) z_j z_j' of the down-weighted samples (|r_j| > k s) from the unweighted sums.
 // No heap allocation once the window's storage and scratch have grown to the largest window.
+//
+// track_into() is a cheaper fit for a controller that fits every control step (opt-in,
+// taxis.continuous.tracked_fit; docs/performance.md): the window moves by a few samples between
+// steps, so instead of three Huber passes from the plain least-squares start it makes one pass from
+// the last tracked plane (its intercept carried to the new centroid): the weights of that plane's
+// residuals at its scale, one solve, and the scale of the new plane's residuals (the reported
+// residual_scale and the covariance's s). On a window that stands still the tracked
+// fit converges to the fixed point of Huber IRLS with the MAD scale, the point fit() approaches
+// with its passes; as the window slides it follows it, one IRLS step per control step. It refits
+// from scratch, as fit() does, when it has no tracked plane or more than half the window has
+// turned over since the last one (after a leg without fits).
+#include <Eigen/Cholesky>
 #include <Eigen/Core>
 #include <array>
 #include <optional>
@@ -22,6 +34,10 @@
 #include "rftaxis/optim/plane_fit.hpp"
 
 namespace rftaxis::optim {
+
+namespace detail {
+struct PassPlane;  // a tracking pass's starting plane (sliding_plane_fit.cpp)
+}
 
 class SlidingPlaneFit {
  public:
@@ -38,6 +54,9 @@ class SlidingPlaneFit {
   std::optional<PlaneFit> fit();
   /// The same, into `out` (its storage reused: no allocation after the first); false for nullopt.
   bool fit_into(PlaneFit& out);
+  /// The tracked fit (see above): one Huber pass from the last tracked plane, or fit_into() when
+  /// there is none or more than half the window turned over since; false as fit_into().
+  bool track_into(PlaneFit& out);
 
  private:
   // Sums over the window about anchor_: n, sum d, sum d d', sum y, sum y d (d = x - anchor_).
@@ -46,8 +65,27 @@ class SlidingPlaneFit {
     std::array<double, kMaxSpatialDim> d{}, yd{};
     std::array<std::array<double, kMaxSpatialDim>, kMaxSpatialDim> dd{};
   };
+  // The (p + 1) x (p + 1) normal equations at most: fixed capacity, no heap.
+  static constexpr int kMaxUnknowns = kMaxSpatialDim + 1;
+  using Small = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor, kMaxUnknowns, kMaxUnknowns>;
+  using SmallVector = Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, kMaxUnknowns, 1>;
+  // What every pass over this window shares.
+  struct Prepared {
+    std::size_t count = 0;
+    std::array<double, kMaxSpatialDim> centroid{};
+    double min_eig = 0.0;  // of the position scatter per sample
+    Small full;            // the unweighted normal equations of (c, g) about the centroid
+    SmallVector full_rhs;
+  };
   void add(const double* x, double y, double sign);
   void resum();
+  bool prepare(Prepared& w);
+  double median_abs_residual(const Prepared& w, double c, const std::array<double, kMaxSpatialDim>& g, double& guess);
+  void deficit_sums_of(const Prepared& w, double k, double* d, detail::PassPlane* plane = nullptr);
+  void subtract_deficit(const Prepared& w, const double* d, Small& normal, SmallVector& rhs) const;
+  void finish(const Prepared& w, const Eigen::LDLT<Small>& normal, const SmallVector& beta, double scale,
+              PlaneFit& out) const;
+  void remember(const PlaneFit& fit);
 
   int p_;
   PlaneFitOptions options_;
@@ -59,6 +97,11 @@ class SlidingPlaneFit {
   std::size_t updates_ = 0;                     // pushes and pops since the last resum
   std::vector<double> abs_residuals_, select_;  // scratch
   std::vector<double> median_guess_;            // per IRLS pass, its last median |residual|
+  // The last tracked plane: y = intercept + gradient . (x - centroid), and its residual scale.
+  bool warm_ = false;
+  std::size_t since_warm_ = 0;  // pushes and pops since
+  double warm_intercept_ = 0.0, warm_scale_ = 0.0, track_guess_ = 0.0, final_guess_ = 0.0;
+  std::array<double, kMaxSpatialDim> warm_gradient_{}, warm_centroid_{};
 };
 
 }  // namespace rftaxis::optim

@@ -23,6 +23,8 @@
 #include <cstdint>
 #include <cstring>
 
+#include "rftaxis/core/simd.hpp"
+
 namespace rftaxis::radio {
 
 /// Largest |theta| [rad] for which fast_sincos keeps its error bound (2^20 pi/2 is the hard limit).
@@ -101,17 +103,11 @@ inline double fast_ratio_to_db(double x) {
   return kTenOverLn10 * fast_ln(x);
 }
 
-/// Four doubles as one value (GNU vector extension, GCC and Clang): element-wise IEEE arithmetic,
-/// one AVX2 register or two SSE2 registers. For the lane sums, where the auto-vectoriser would
-/// otherwise vectorise across blocks of lanes and shuffle.
-using Lanes4 = double __attribute__((vector_size(32)));
-
-// Helpers take and give Lanes4 by reference: passing a 32-byte vector by value is ABI-sensitive
-// (-Wpsabi) when the default target has no AVX; inlined, they cost nothing.
-inline void load4(Lanes4& v, const double* p) { std::memcpy(&v, p, sizeof v); }
-inline void store4(double* p, const Lanes4& v) { std::memcpy(p, &v, sizeof v); }
-/// (v0 + v1) + (v2 + v3): the fixed order in which lane sums are combined.
-inline double combine4(const Lanes4& v) { return (v[0] + v[1]) + (v[2] + v[3]); }
+// Lanes4, load4, store4 and combine4 (core/simd.hpp), here as the kernels above always named them.
+using simd::combine4;
+using simd::Lanes4;
+using simd::load4;
+using simd::store4;
 
 /// sum_i v[i] over n = 4m values, in four running sums (v[i] into lane i mod 4) combined by
 /// combine4: a fixed order, hence the same bits whatever the SIMD width.
@@ -126,13 +122,3 @@ inline double sum_in_four_lanes(const double* v, std::size_t n) {
 
 }  // namespace rftaxis::radio
 
-// Loops worth an AVX2 copy carry RFTAXIS_SIMD_CLONES: the compiler emits a default (SSE2) and an
-// AVX2 version and the loader picks one for the CPU (GNU ifunc). AVX2 without FMA: same results.
-#if defined(__x86_64__) && defined(__linux__) && defined(__has_attribute)
-#if __has_attribute(target_clones) && !defined(RFTAXIS_NO_SIMD_CLONES)
-#define RFTAXIS_SIMD_CLONES __attribute__((target_clones("avx2", "default")))
-#endif
-#endif
-#ifndef RFTAXIS_SIMD_CLONES
-#define RFTAXIS_SIMD_CLONES
-#endif

@@ -64,6 +64,11 @@ struct ContinuousOptions {
   bool fit_peak = false;
   /// The fitted law's candidate core radii s [m] (the robot's near-field assumption, PeakFitOptions).
   std::vector<double> peak_core_radii_m = PeakFitOptions{}.core_radii_m;
+  /// The window's fit every control step: false (the default) from scratch, three Huber passes
+  /// from least squares (SlidingPlaneFit::fit_into); true one pass from the last step's plane
+  /// (track_into), about 1.35x cheaper episodes but, on the office scenario, 1-3 points less
+  /// success (docs/performance.md).
+  bool tracked_fit = false;
   double follow_limit_m = 20.0;      ///< boundary following longer than this: leave the wall
   double follow_press_rad = 0.5;     ///< following: heading into the wall by this angle (keeps contact)
   double follow_turn_radius_m = 0.3; ///< following, contact lost: arc toward the wall at this radius

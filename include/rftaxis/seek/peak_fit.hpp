@@ -11,7 +11,7 @@
 // the robot's plane (height offset, antenna size), which also follows a flat top of radius ~s and
 // a law continued to the node (small s). s is profiled over `core_radii_m` (the best fit wins), q
 // by a coarse-to-fine search of the ball of `search_radius_m` around x0, the whole fit repeated
-// with Huber weights, k = 1.345 on 1.4826 MAD, so the deep nulls of multipath fading do not pull
+// with Huber weights (each reweighting refining the last pass's q locally), k = 1.345 on 1.4826 MAD, so the deep nulls of multipath fading do not pull
 // it. A shift of q changes the model on a ring of radius r by a first harmonic of amplitude
 // ~ 10 n r / (ln 10 (r^2 + s^2)), a tilt by one of amplitude |b| r: samples spread over 0.5..5 m
 // tell them apart.
@@ -32,6 +32,14 @@ struct PeakFitOptions {
   int robust_iterations = 3;          ///< Huber reweighting passes after the plain LS one
   double huber_k = 1.345;
   int max_samples = 1500;             ///< more are thinned evenly (the fading decorrelates anyway)
+  /// The reference search: every robust pass searches the whole ball on the 0.25 m grid for every
+  /// core radius, then 5 cm and 1 cm grids of +-5 steps around the best. Otherwise (the default)
+  /// only the first pass searches the ball: it scores the 0.25 m grid for every core on at most 500
+  /// of the samples (evenly thinned: the grid picks a cell and a core, it does not resolve the
+  /// fading) and the best four again on all of them; every pass then refines
+  /// around the last q with its core on all of them, a 5 cm and then a 1 cm grid of +-3 steps
+  /// re-centred until its best point is inside (a local minimum of the grid; docs/performance.md).
+  bool full_search_every_pass = false;
 };
 
 struct PeakFit {
