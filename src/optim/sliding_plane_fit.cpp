@@ -13,14 +13,11 @@
 namespace rftaxis::optim {
 
 namespace detail {
-// The plane y = c + g . (x - centroid) a tracking pass starts from, and the band [lo, hi] its
-// median |residual| is sought in: with it, weight_deficit also computes every |r_j| into abs_r
-// (instead of reading them) and counts those below lo and not above hi, in the same loop.
+// The plane y = c + g . (x - centroid) a tracking pass starts from: with it, weight_deficit also
+// computes every |r_j| of that plane into abs_r (instead of reading them), in the same loop.
 struct PassPlane {
   double c = 0.0;
   std::array<double, kMaxSpatialDim> g{};
-  double lo = 0.0, hi = 0.0;
-  std::size_t below = 0, not_above = 0;  // out
 };
 
 }  // namespace detail
@@ -51,15 +48,12 @@ template <int P>
                                                   PassPlane* plane) {
   constexpr int kSums = deficit_sums<P>();
   const Lanes4 zero = {0, 0, 0, 0}, one = {1, 1, 1, 1}, kk = {k, k, k, k};
-  Lanes4 c[P], g[P], c0 = zero, lo = zero, hi = zero;
+  Lanes4 c[P], g[P], c0 = zero;
   for (int i = 0; i < P; ++i) c[i] = Lanes4{centroid[i], centroid[i], centroid[i], centroid[i]};
   if (plane != nullptr) {
     for (int i = 0; i < P; ++i) g[i] = Lanes4{plane->g[i], plane->g[i], plane->g[i], plane->g[i]};
     c0 = Lanes4{plane->c, plane->c, plane->c, plane->c};
-    lo = Lanes4{plane->lo, plane->lo, plane->lo, plane->lo};
-    hi = Lanes4{plane->hi, plane->hi, plane->hi, plane->hi};
   }
-  Counts4 below = {0, 0, 0, 0}, not_above = {0, 0, 0, 0};
   Lanes4 s[kSums];
   for (auto& v : s) v = zero;
   const std::size_t whole = n / 4 * 4;
@@ -72,8 +66,6 @@ template <int P>
       for (int i = 0; i < P; ++i) r -= g[i] * u[i];
       r = r < zero ? -r : r;
       store4(abs_r + j, r);
-      below -= r < lo;
-      not_above -= r <= hi;
     } else {
       load4(r, abs_r + j);
     }
@@ -90,10 +82,6 @@ template <int P>
     }
   }
   for (int a = 0; a < kSums; ++a) out[a] = combine4(s[a]);
-  if (plane != nullptr) {
-    plane->below = static_cast<std::size_t>((below[0] + below[1]) + (below[2] + below[3]));
-    plane->not_above = static_cast<std::size_t>((not_above[0] + not_above[1]) + (not_above[2] + not_above[3]));
-  }
   for (std::size_t j = whole; j < n; ++j) {
     double u[P];
     for (int i = 0; i < P; ++i) u[i] = x[i][j] - centroid[i];
@@ -101,8 +89,6 @@ template <int P>
       double r = y[j] - plane->c;
       for (int i = 0; i < P; ++i) r -= plane->g[i] * u[i];
       abs_r[j] = std::abs(r);
-      plane->below += abs_r[j] < plane->lo ? 1 : 0;
-      plane->not_above += abs_r[j] <= plane->hi ? 1 : 0;
     }
     const double lack = std::max(0.0, 1.0 - k / abs_r[j]);
     out[0] += lack;
@@ -417,12 +403,11 @@ bool SlidingPlaneFit::track_into(PlaneFit& out) {
   std::array<double, kMaxSpatialDim> g{};
   for (int i = 0; i < p; ++i) g[i] = warm_gradient_[i], c += g[i] * (w.centroid[i] - warm_centroid_[i]);
   // One Huber pass in one loop over the window: the weights of the plane's residuals at its scale
-  // (none below one without a scale), and those residuals' median (a guess for the next step's).
-  PassPlane plane{c, g, 0.97 * track_guess_, 1.03 * track_guess_};
+  // (none below one without a scale).
+  PassPlane plane{c, g};
   double d[deficit_sums<kMaxSpatialDim>()] = {};
   const double k = scale > 0.0 ? options_.huber_k * scale : std::numeric_limits<double>::infinity();
   deficit_sums_of(w, k, d, &plane);
-  track_guess_ = median_of(abs_residuals_.data(), w.count, plane.lo, plane.hi, plane.below, plane.not_above, select_);
   Small normal;
   SmallVector rhs;
   subtract_deficit(w, d, normal, rhs);
@@ -432,7 +417,7 @@ bool SlidingPlaneFit::track_into(PlaneFit& out) {
   c = beta[0];
   for (int i = 0; i < p; ++i) g[i] = beta[1 + i];
   // The scale of the new plane's residuals (the reported one, and the next step's).
-  scale = 1.4826 * median_abs_residual(w, c, g, final_guess_);
+  scale = 1.4826 * median_abs_residual(w, c, g, track_guess_);
   finish(w, ldlt, beta, scale, out);
   remember(out);
   return true;

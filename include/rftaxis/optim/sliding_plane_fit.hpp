@@ -100,7 +100,7 @@ class SlidingPlaneFit {
   // The last tracked plane: y = intercept + gradient . (x - centroid), and its residual scale.
   bool warm_ = false;
   std::size_t since_warm_ = 0;  // pushes and pops since
-  double warm_intercept_ = 0.0, warm_scale_ = 0.0, track_guess_ = 0.0, final_guess_ = 0.0;
+  double warm_intercept_ = 0.0, warm_scale_ = 0.0, track_guess_ = 0.0;  // track_guess_: its last median
   std::array<double, kMaxSpatialDim> warm_gradient_{}, warm_centroid_{};
 };
 
