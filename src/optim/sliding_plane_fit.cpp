@@ -30,6 +30,7 @@ using Spatial = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::Col
 using simd::combine4;
 using simd::Lanes4;
 using simd::load4;
+using simd::splat4;
 using simd::store4;
 using Counts4 = long __attribute__((vector_size(32)));  // a comparison gives -1 (true) or 0 per lane
 
@@ -119,67 +120,104 @@ void weight_deficit_3(const double* const* x, const double* y, double* abs_r, st
   weight_deficit<3>(x, y, abs_r, n, k, centroid, out, plane);
 }
 
-// The element of rank n / 2 (as std::nth_element puts there) of abs_r, given how many lie below lo
-// and not above hi: when the rank falls inside [lo, hi], only those few are gathered (without a
-// branch) and selected from, otherwise all of them. The same value either way (an order statistic
-// does not depend on how it is found).
-double median_of(const double* abs_r, std::size_t n, double lo, double hi, std::size_t below, std::size_t not_above,
-                 std::vector<double>& scratch) {
-  const std::size_t rank = n / 2;
-  if (below <= rank && rank < not_above) {
-    std::size_t inside = 0;
-    for (std::size_t j = 0; j < n; ++j) {
-      scratch[inside] = abs_r[j];
-      inside += (abs_r[j] >= lo) & (abs_r[j] <= hi) ? 1 : 0;
+// The element of rank k of a[0, m) (what std::nth_element puts at a + k), for the few residuals
+// inside a median's guess: the one with at most k others below it and more than k not above it,
+// found by counting (m^2 / 2 comparisons on average, four at a time, no data-dependent branch but
+// the last), which beats introselect's mispredicted branches on a dozen values.
+[[gnu::always_inline]] inline double select_by_counting(const double* a, std::size_t m, std::size_t k) {
+  const std::size_t whole = m / 4 * 4;
+  for (std::size_t i = 0; i + 1 < m; ++i) {
+    Lanes4 v;
+    splat4(v, a[i]);
+    Counts4 less4 = {0, 0, 0, 0}, not_above4 = {0, 0, 0, 0};
+    for (std::size_t j = 0; j < whole; j += 4) {
+      Lanes4 b;
+      load4(b, a + j);
+      less4 -= b < v;
+      not_above4 -= b <= v;
     }
-    const auto at = scratch.begin() + static_cast<std::ptrdiff_t>(rank - below);
-    std::nth_element(scratch.begin(), at, scratch.begin() + static_cast<std::ptrdiff_t>(inside));
-    return *at;
+    auto less = static_cast<std::size_t>((less4[0] + less4[1]) + (less4[2] + less4[3]));
+    auto not_above = static_cast<std::size_t>((not_above4[0] + not_above4[1]) + (not_above4[2] + not_above4[3]));
+    for (std::size_t j = whole; j < m; ++j) less += a[j] < a[i] ? 1 : 0, not_above += a[j] <= a[i] ? 1 : 0;
+    if (less <= k && k < not_above) return a[i];
   }
-  std::copy(abs_r, abs_r + n, scratch.begin());
-  const auto at = scratch.begin() + static_cast<std::ptrdiff_t>(rank);
-  std::nth_element(scratch.begin(), at, scratch.begin() + static_cast<std::ptrdiff_t>(n));
-  return *at;
+  return a[m - 1];  // the only one left
 }
 
-// |r_j| = |y_j - c - g . (x_j - centroid)| of every sample into abs_r (three axes; unused ones hold
-// zeros), and the element of rank n / 2 (as std::nth_element puts there) of them, given a guess
-// [lo, hi] of where it lies: the residual loop (four lanes) also counts the residuals below lo and
-// inside; when the rank falls inside, only those few are gathered (without a branch) and selected
-// from, otherwise all of them. The same value either way (an order statistic does not depend on
-// how it is found).
-RFTAXIS_SIMD_CLONES
-double residuals_and_median(const double* x0, const double* x1, const double* x2, const double* y, std::size_t n,
-                            double c, const std::array<double, kMaxSpatialDim>& g,
-                            const std::array<double, kMaxSpatialDim>& centroid, double lo, double hi, double* abs_r,
-                            std::vector<double>& scratch) {
-  const auto splat = [](double v) {
-    Lanes4 out = {v, v, v, v};
-    return out;
-  };
-  const Lanes4 lo4 = splat(lo), hi4 = splat(hi), c4 = splat(c), zero = splat(0.0);
-  const Lanes4 g0 = splat(g[0]), g1 = splat(g[1]), g2 = splat(g[2]);
-  const Lanes4 m0 = splat(centroid[0]), m1 = splat(centroid[1]), m2 = splat(centroid[2]);
+// |r_j| = |y_j - c - g . (x_j - centroid)| of every sample into abs_r (P axes), and the element
+// of rank n / 2 (as std::nth_element puts there) of them, given a guess [lo, hi] of where it lies:
+// the residual loop (four lanes) counts the residuals below lo and not above hi and copies those
+// inside into scratch (every lane is stored, only those inside advance the end: no branch); when
+// the rank falls inside, the median is selected from those few, otherwise from all of them. The
+// same value either way (an order statistic does not depend on how it is found).
+template <int P>
+[[gnu::always_inline]] inline double residuals_and_median(const double* const* x, const double* y, std::size_t n,
+                                                          double c, const std::array<double, kMaxSpatialDim>& g,
+                                                          const std::array<double, kMaxSpatialDim>& centroid,
+                                                          double lo, double hi, double* abs_r, double* scratch) {
+  Lanes4 lo4, hi4, c4, zero, g4[P], m4[P];
+  splat4(lo4, lo), splat4(hi4, hi), splat4(c4, c), splat4(zero, 0.0);
+  for (int i = 0; i < P; ++i) splat4(g4[i], g[i]), splat4(m4[i], centroid[i]);
   Counts4 below4 = {0, 0, 0, 0}, not_above4 = {0, 0, 0, 0};
+  double* inside = scratch;  // past the last residual copied
   const std::size_t whole = n / 4 * 4;
   for (std::size_t j = 0; j < whole; j += 4) {
-    Lanes4 a, b, d, v;
-    load4(a, x0 + j), load4(b, x1 + j), load4(d, x2 + j), load4(v, y + j);
-    Lanes4 r = v - c4 - g0 * (a - m0) - g1 * (b - m1) - g2 * (d - m2);
+    Lanes4 r, u;
+    load4(r, y + j);
+    r -= c4;
+    for (int i = 0; i < P; ++i) load4(u, x[i] + j), r -= g4[i] * (u - m4[i]);
     r = r < zero ? -r : r;
     store4(abs_r + j, r);
-    below4 -= r < lo4;
-    not_above4 -= r <= hi4;
+    const Counts4 under = r < lo4, within = r <= hi4;
+    below4 -= under;
+    not_above4 -= within;
+    const Counts4 in = within & ~under;
+    for (int l = 0; l < 4; ++l) *inside = r[l], inside += in[l] & 1;
   }
   auto below = static_cast<std::size_t>((below4[0] + below4[1]) + (below4[2] + below4[3]));
   auto not_above = static_cast<std::size_t>((not_above4[0] + not_above4[1]) + (not_above4[2] + not_above4[3]));
   for (std::size_t j = whole; j < n; ++j) {
-    abs_r[j] =
-        std::abs(y[j] - c - g[0] * (x0[j] - centroid[0]) - g[1] * (x1[j] - centroid[1]) - g[2] * (x2[j] - centroid[2]));
-    below += abs_r[j] < lo ? 1 : 0;
-    not_above += abs_r[j] <= hi ? 1 : 0;
+    double r = y[j] - c;
+    for (int i = 0; i < P; ++i) r -= g[i] * (x[i][j] - centroid[i]);
+    r = std::abs(r);
+    abs_r[j] = r;
+    below += r < lo ? 1 : 0;
+    not_above += r <= hi ? 1 : 0;
+    *inside = r, inside += (r >= lo) & (r <= hi) ? 1 : 0;
   }
-  return median_of(abs_r, n, lo, hi, below, not_above, scratch);
+  const std::size_t rank = n / 2;
+  if (below <= rank && rank < not_above) {
+    const auto m = static_cast<std::size_t>(inside - scratch);
+    if (m <= 48) return select_by_counting(scratch, m, rank - below);
+    std::nth_element(scratch, scratch + (rank - below), inside);
+    return scratch[rank - below];
+  }
+  std::copy(abs_r, abs_r + n, scratch);
+  std::nth_element(scratch, scratch + rank, scratch + n);
+  return scratch[rank];
+}
+
+// The residual loop for each dimension, in an SSE2 and an AVX2 copy.
+RFTAXIS_SIMD_CLONES
+double residuals_and_median_1(const double* const* x, const double* y, std::size_t n, double c,
+                              const std::array<double, kMaxSpatialDim>& g,
+                              const std::array<double, kMaxSpatialDim>& centroid, double lo, double hi, double* abs_r,
+                              double* scratch) {
+  return residuals_and_median<1>(x, y, n, c, g, centroid, lo, hi, abs_r, scratch);
+}
+RFTAXIS_SIMD_CLONES
+double residuals_and_median_2(const double* const* x, const double* y, std::size_t n, double c,
+                              const std::array<double, kMaxSpatialDim>& g,
+                              const std::array<double, kMaxSpatialDim>& centroid, double lo, double hi, double* abs_r,
+                              double* scratch) {
+  return residuals_and_median<2>(x, y, n, c, g, centroid, lo, hi, abs_r, scratch);
+}
+RFTAXIS_SIMD_CLONES
+double residuals_and_median_3(const double* const* x, const double* y, std::size_t n, double c,
+                              const std::array<double, kMaxSpatialDim>& g,
+                              const std::array<double, kMaxSpatialDim>& centroid, double lo, double hi, double* abs_r,
+                              double* scratch) {
+  return residuals_and_median<3>(x, y, n, c, g, centroid, lo, hi, abs_r, scratch);
 }
 
 // The smallest eigenvalue of a symmetric p x p scatter (p <= 3): closed form for p <= 2 (the
@@ -336,11 +374,16 @@ void SlidingPlaneFit::deficit_sums_of(const Prepared& w, double k, double* d, Pa
 }
 
 // |residual| of every sample against the plane (c at the centroid, g), into abs_residuals_, and
-// their median, sought first within 3 % of `guess` (updated).
+// their median, sought first within 5 % of `guess` (updated).
 double SlidingPlaneFit::median_abs_residual(const Prepared& w, double c, const std::array<double, kMaxSpatialDim>& g,
                                             double& guess) {
-  guess = residuals_and_median(axis_[0].begin(), axis_[1].begin(), axis_[2].begin(), value_.begin(), w.count, c, g,
-                               w.centroid, 0.97 * guess, 1.03 * guess, abs_residuals_.data(), select_);
+  const double* axes[kMaxSpatialDim] = {axis_[0].begin(), axis_[1].begin(), axis_[2].begin()};
+  const double lo = 0.95 * guess, hi = 1.05 * guess;
+  double* r = abs_residuals_.data();
+  double* scratch = select_.data();
+  if (p_ == 1) guess = residuals_and_median_1(axes, value_.begin(), w.count, c, g, w.centroid, lo, hi, r, scratch);
+  if (p_ == 2) guess = residuals_and_median_2(axes, value_.begin(), w.count, c, g, w.centroid, lo, hi, r, scratch);
+  if (p_ == 3) guess = residuals_and_median_3(axes, value_.begin(), w.count, c, g, w.centroid, lo, hi, r, scratch);
   return guess;
 }
 
@@ -375,7 +418,7 @@ bool SlidingPlaneFit::fit_into(PlaneFit& out) {
     // Every residual, for the scale (axes beyond p hold zeros: their terms are exactly 0).
     std::array<double, kMaxSpatialDim> g{};
     for (int i = 0; i < p; ++i) g[i] = beta[1 + i];
-    // robust_scale: 1.4826 times the median, sought first within 3 % of this pass's last one.
+    // robust_scale: 1.4826 times the median, sought first within 5 % of this pass's last one.
     scale = 1.4826 * median_abs_residual(w, beta[0], g, median_guess_[static_cast<std::size_t>(it)]);
     if (it == options_.robust_iterations || scale <= 0.0) break;
     // Huber: w_j = k / |r_j| where |r_j| > k; the deficit 1 - w_j of those samples comes off.

@@ -130,6 +130,47 @@ TEST(SlidingPlaneFit, EqualsTheExactRefitUpToRounding3D) {
   }
 }
 
+// The median of |residual| when many residuals tie (integer dBm readings do): samples in mirrored
+// pairs x, -x with the same value, the values +m and -m in equal numbers, so the least-squares
+// plane is 0 up to rounding and stays 0 through the Huber passes (the weights are mirror-symmetric),
+// and |r_j| = m_j. With `ones`, `twos` and `threes` pairs of m = 1, 2 and 3 (per sign) the median
+// is 2, tied with up to 4 `twos` - 1 others: the exact value 1.4826 * 2 whichever way the fit
+// selects it (the first fit has no guess; the second's guess band holds the tied block, counted
+// element by element when it is small, by introselect when not). A selection of the wrong rank or
+// of a stale residual gives 1 or 3.
+double tied_scale(std::size_t ones, std::size_t twos, std::size_t threes, bool second_fit) {
+  Rng rng(17);
+  SlidingPlaneFit f(2);
+  std::vector<PlaneSample> samples;
+  for (const auto& [count, m] : {std::pair{ones, 1.0}, std::pair{twos, 2.0}, std::pair{threes, 3.0}}) {
+    for (std::size_t k = 0; k < 2 * count; ++k) {
+      const double angle = (rng.uniform() - 0.5) * 3.0, rho = 0.5 + rng.uniform();
+      Eigen::VectorXd x(2);
+      x << 10.0 + rho * std::cos(angle), 20.0 + rho * std::sin(angle);
+      const double v = -60.0 + (k % 2 == 0 ? m : -m);
+      samples.push_back({x, v});
+      samples.push_back({Eigen::Vector2d(20.0, 40.0) - x, v});
+    }
+  }
+  for (const auto& s : samples) f.push_back(s.position, s.value);
+  const auto exact = fit_plane(samples);
+  EXPECT_TRUE(exact.has_value());
+  if (!exact) return 0.0;
+  EXPECT_NEAR(exact->residual_scale, 1.4826 * 2.0, 1e-9);
+  auto fast = f.fit();
+  if (second_fit && fast) fast = f.fit();
+  EXPECT_TRUE(fast.has_value());
+  return fast ? fast->residual_scale : 0.0;
+}
+
+TEST(SlidingPlaneFit, SelectsTheMedianAmongTiedResiduals) {
+  for (const bool second : {false, true}) {
+    EXPECT_NEAR(tied_scale(45, 10, 45, second), 1.4826 * 2.0, 1e-9) << "a small tied block, fit " << 1 + second;
+    EXPECT_NEAR(tied_scale(20, 60, 20, second), 1.4826 * 2.0, 1e-9) << "a large tied block, fit " << 1 + second;
+    EXPECT_NEAR(tied_scale(49, 2, 49, second), 1.4826 * 2.0, 1e-9) << "two pairs of twos, fit " << 1 + second;
+  }
+}
+
 TEST(SlidingPlaneFit, RefusesWhatFitPlaneRefuses) {
   SlidingPlaneFit f(2);
   EXPECT_FALSE(f.fit().has_value());  // empty

@@ -14,6 +14,8 @@ using Lanes4 = double __attribute__((vector_size(32)));
 // (-Wpsabi) when the default target has no AVX; inlined, they cost nothing.
 inline void load4(Lanes4& v, const double* p) { std::memcpy(&v, p, sizeof v); }
 inline void store4(double* p, const Lanes4& v) { std::memcpy(p, &v, sizeof v); }
+/// Every lane set to x.
+inline void splat4(Lanes4& v, double x) { v = Lanes4{x, x, x, x}; }
 /// (v0 + v1) + (v2 + v3): the fixed order in which lane sums are combined.
 inline double combine4(const Lanes4& v) { return (v[0] + v[1]) + (v[2] + v[3]); }
 
