@@ -171,8 +171,12 @@ template <int P>
     const Counts4 under = r < lo4, within = r <= hi4;
     below4 -= under;
     not_above4 -= within;
+    // Lane l goes to inside[number of lanes before it that are inside]: the offsets do not wait
+    // on each other's stores, only the end pointer moves once per block.
     const Counts4 in = within & ~under;
-    for (int l = 0; l < 4; ++l) *inside = r[l], inside += in[l] & 1;
+    const long a0 = in[0] & 1, a01 = a0 + (in[1] & 1), a012 = a01 + (in[2] & 1);
+    inside[0] = r[0], inside[a0] = r[1], inside[a01] = r[2], inside[a012] = r[3];
+    inside += a012 + (in[3] & 1);
   }
   auto below = static_cast<std::size_t>((below4[0] + below4[1]) + (below4[2] + below4[3]));
   auto not_above = static_cast<std::size_t>((not_above4[0] + not_above4[1]) + (not_above4[2] + not_above4[3]));
@@ -345,21 +349,23 @@ bool SlidingPlaneFit::prepare(Prepared& w) {
   return true;
 }
 
-// The normal equations less the weight deficit d (as weight_deficit lays it out).
-void SlidingPlaneFit::subtract_deficit(const Prepared& w, const double* d, Small& normal, SmallVector& rhs) const {
-  const int p = p_;
-  Small deficit(p + 1, p + 1);
-  SmallVector deficit_rhs(p + 1);
-  deficit(0, 0) = d[0];
-  deficit_rhs[0] = d[1];
-  int t = 2 + 2 * p;
-  for (int i = 0; i < p; ++i) {
-    deficit(0, 1 + i) = deficit(1 + i, 0) = d[2 + i];
-    deficit_rhs[1 + i] = d[2 + p + i];
-    for (int a = 0; a <= i; ++a, ++t) deficit(1 + i, 1 + a) = deficit(1 + a, 1 + i) = d[t];
+// The normal equations less the weight deficit d (as weight_deficit lays it out), at their fixed
+// size (P + 1 unknowns: Eigen's fixed-size LDLT is unrolled, the dynamic one loops).
+template <int P>
+void SlidingPlaneFit::subtract_deficit(const Prepared& w, const double* d, Normal<P>& normal,
+                                       UnknownVector<P>& rhs) const {
+  normal = w.full.template topLeftCorner<P + 1, P + 1>();
+  rhs = w.full_rhs.template head<P + 1>();
+  normal(0, 0) -= d[0];
+  rhs[0] -= d[1];
+  int t = 2 + 2 * P;
+  for (int i = 0; i < P; ++i) {
+    normal(0, 1 + i) -= d[2 + i];
+    normal(1 + i, 0) -= d[2 + i];
+    rhs[1 + i] -= d[2 + P + i];
+    for (int a = 0; a < i; ++a, ++t) normal(1 + i, 1 + a) -= d[t], normal(1 + a, 1 + i) -= d[t];
+    normal(1 + i, 1 + i) -= d[t++];
   }
-  normal = w.full - deficit;
-  rhs = w.full_rhs - deficit_rhs;
 }
 
 // The weight deficit of the window's samples for residuals abs_residuals_ and threshold k (with
@@ -387,16 +393,17 @@ double SlidingPlaneFit::median_abs_residual(const Prepared& w, double c, const s
   return guess;
 }
 
-void SlidingPlaneFit::finish(const Prepared& w, const Eigen::LDLT<Small>& normal, const SmallVector& beta, double scale,
-                             PlaneFit& out) const {
-  const int p = p_;
+template <int P>
+void SlidingPlaneFit::finish(const Prepared& w, const Eigen::LDLT<Normal<P>>& normal, const UnknownVector<P>& beta,
+                             double scale, PlaneFit& out) const {
   // The gradient block of the inverse: the solves for the gradient's unit vectors only.
-  const Small gradient_columns = normal.solve(Small::Identity(p + 1, p + 1).rightCols(p));
-  out.gradient = beta.tail(p);
-  out.covariance = scale * scale * gradient_columns.bottomRows(p);
+  const Eigen::Matrix<double, P + 1, P> gradient_columns =
+      normal.solve(Normal<P>::Identity().template rightCols<P>());
+  out.gradient = beta.template tail<P>();
+  out.covariance = scale * scale * gradient_columns.template bottomRows<P>();
   out.intercept = beta[0];
-  out.centroid.resize(p);
-  for (int i = 0; i < p; ++i) out.centroid[i] = w.centroid[i];
+  out.centroid.resize(P);
+  for (int i = 0; i < P; ++i) out.centroid[i] = w.centroid[i];
   out.residual_scale = scale;
   out.min_spread2 = w.min_eig;
   out.samples = static_cast<int>(w.count);
@@ -405,29 +412,37 @@ void SlidingPlaneFit::finish(const Prepared& w, const Eigen::LDLT<Small>& normal
 bool SlidingPlaneFit::fit_into(PlaneFit& out) {
   Prepared w;
   if (!prepare(w)) return false;
-  const int p = p_;
   if (median_guess_.size() < static_cast<std::size_t>(options_.robust_iterations) + 1)
     median_guess_.resize(static_cast<std::size_t>(options_.robust_iterations) + 1, 0.0);
-  Small normal = w.full;
-  SmallVector rhs = w.full_rhs, beta(p + 1);
-  Eigen::LDLT<Small> ldlt(p + 1);
+  if (p_ == 1) return robust_passes<1>(w, out);
+  if (p_ == 2) return robust_passes<2>(w, out);
+  return robust_passes<3>(w, out);
+}
+
+// fit_plane's Huber IRLS from the least-squares start, each pass one residual loop (the scale)
+// and, but the last, one weight-deficit loop.
+template <int P>
+bool SlidingPlaneFit::robust_passes(const Prepared& w, PlaneFit& out) {
+  Normal<P> normal = w.full.template topLeftCorner<P + 1, P + 1>();
+  UnknownVector<P> rhs = w.full_rhs.template head<P + 1>(), beta = UnknownVector<P>::Zero();
+  Eigen::LDLT<Normal<P>> ldlt;
   double scale = 0.0;
   for (int it = 0; it <= options_.robust_iterations; ++it) {
     ldlt.compute(normal);
     beta = ldlt.solve(rhs);
-    // Every residual, for the scale (axes beyond p hold zeros: their terms are exactly 0).
+    // Every residual, for the scale (axes beyond P hold zeros: their terms are exactly 0).
     std::array<double, kMaxSpatialDim> g{};
-    for (int i = 0; i < p; ++i) g[i] = beta[1 + i];
+    for (int i = 0; i < P; ++i) g[i] = beta[1 + i];
     // robust_scale: 1.4826 times the median, sought first within 5 % of this pass's last one.
     scale = 1.4826 * median_abs_residual(w, beta[0], g, median_guess_[static_cast<std::size_t>(it)]);
     if (it == options_.robust_iterations || scale <= 0.0) break;
     // Huber: w_j = k / |r_j| where |r_j| > k; the deficit 1 - w_j of those samples comes off.
     double d[deficit_sums<kMaxSpatialDim>()] = {};
     deficit_sums_of(w, options_.huber_k * scale, d);
-    subtract_deficit(w, d, normal, rhs);
+    subtract_deficit<P>(w, d, normal, rhs);
   }
   if (!beta.allFinite()) return false;
-  finish(w, ldlt, beta, scale, out);
+  finish<P>(w, ldlt, beta, scale, out);
   return true;
 }
 
@@ -440,29 +455,34 @@ bool SlidingPlaneFit::track_into(PlaneFit& out) {
   }
   Prepared w;
   if (!prepare(w)) return false;
-  const int p = p_;
+  const bool fitted = p_ == 1 ? tracking_pass<1>(w, out) : p_ == 2 ? tracking_pass<2>(w, out) : tracking_pass<3>(w, out);
+  if (fitted) remember(out);
+  return fitted;
+}
+
+template <int P>
+bool SlidingPlaneFit::tracking_pass(const Prepared& w, PlaneFit& out) {
   // The last tracked plane, its intercept carried to this window's centroid, and its scale.
   double c = warm_intercept_, scale = warm_scale_;
   std::array<double, kMaxSpatialDim> g{};
-  for (int i = 0; i < p; ++i) g[i] = warm_gradient_[i], c += g[i] * (w.centroid[i] - warm_centroid_[i]);
+  for (int i = 0; i < P; ++i) g[i] = warm_gradient_[i], c += g[i] * (w.centroid[i] - warm_centroid_[i]);
   // One Huber pass in one loop over the window: the weights of the plane's residuals at its scale
   // (none below one without a scale).
   PassPlane plane{c, g};
   double d[deficit_sums<kMaxSpatialDim>()] = {};
   const double k = scale > 0.0 ? options_.huber_k * scale : std::numeric_limits<double>::infinity();
   deficit_sums_of(w, k, d, &plane);
-  Small normal;
-  SmallVector rhs;
-  subtract_deficit(w, d, normal, rhs);
-  const Eigen::LDLT<Small> ldlt(normal);
-  const SmallVector beta = ldlt.solve(rhs);
+  Normal<P> normal;
+  UnknownVector<P> rhs;
+  subtract_deficit<P>(w, d, normal, rhs);
+  const Eigen::LDLT<Normal<P>> ldlt(normal);
+  const UnknownVector<P> beta = ldlt.solve(rhs);
   if (!beta.allFinite()) return false;
   c = beta[0];
-  for (int i = 0; i < p; ++i) g[i] = beta[1 + i];
+  for (int i = 0; i < P; ++i) g[i] = beta[1 + i];
   // The scale of the new plane's residuals (the reported one, and the next step's).
   scale = 1.4826 * median_abs_residual(w, c, g, track_guess_);
-  finish(w, ldlt, beta, scale, out);
-  remember(out);
+  finish<P>(w, ldlt, beta, scale, out);
   return true;
 }
 

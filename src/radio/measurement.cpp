@@ -25,11 +25,19 @@ double quantize_db(double value_db, double step_db) {
   return std::round(value_db / step_db) * step_db;
 }
 
-std::optional<double> Receiver::read_dbm(double true_dbm, Rng& rng) const {
-  const double noisy = true_dbm + spec_.noise_sigma_db * rng.normal();  // normal() uses 2 draws
-  const bool dropped = rng.uniform() < spec_.packet_loss;
-  if (dropped || noisy < spec_.sensitivity_dbm) return std::nullopt;
+Receiver::PacketDraw Receiver::draw(Rng& rng) const {
+  PacketDraw d;
+  d.noise_db = spec_.noise_sigma_db * rng.normal();  // normal() uses 2 draws
+  d.dropped = rng.uniform() < spec_.packet_loss;
+  return d;
+}
+
+std::optional<double> Receiver::reading(double true_dbm, const PacketDraw& d) const {
+  const double noisy = true_dbm + d.noise_db;
+  if (d.dropped || noisy < spec_.sensitivity_dbm) return std::nullopt;
   return quantize_db(noisy, spec_.quantization_db);
 }
+
+std::optional<double> Receiver::read_dbm(double true_dbm, Rng& rng) const { return reading(true_dbm, draw(rng)); }
 
 }  // namespace rftaxis::radio

@@ -13,10 +13,15 @@ namespace {
 
 // sum_m cos(k_m . x + phi_m): the cosines element-wise in chunks (vectorised), the whole groups of
 // four summed in four lanes (term m into lane m mod 4, combined as (l0 + l1) + (l2 + l3)), then the
-// m mod 4 remaining terms in order: the same bits at any SIMD width.
-RFTAXIS_SIMD_CLONES
-double sum_cosines(const double* kx, const double* ky, const double* kz, const double* phase,
-                   std::size_t m, double x, double y, double z) {
+// m mod 4 remaining terms in order: the same bits at any SIMD width. Planar: z is 0 and its term
+// is left out, which gives the same bits (k z is a signed zero, and (a + 0) + phi = a + phi).
+template <bool Planar>
+[[gnu::always_inline]] inline double sum_cosines(const double* kx, const double* ky, const double* kz,
+                                                 const double* phase, std::size_t m, double x, double y, double z) {
+  const auto theta = [&](std::size_t w) {
+    if constexpr (Planar) return kx[w] * x + ky[w] * y + phase[w];
+    return kx[w] * x + ky[w] * y + kz[w] * z + phase[w];
+  };
   constexpr std::size_t kChunk = 64;
   const std::size_t whole = m / 4 * 4;
   Lanes4 acc = {0.0, 0.0, 0.0, 0.0};
@@ -24,9 +29,8 @@ double sum_cosines(const double* kx, const double* ky, const double* kz, const d
     const std::size_t n = std::min(kChunk, whole - b0);
     double term[kChunk];
     for (std::size_t i = 0; i < n; ++i) {
-      const std::size_t w = b0 + i;
       double s = 0.0, c = 0.0;
-      fast_sincos(kx[w] * x + ky[w] * y + kz[w] * z + phase[w], s, c);
+      fast_sincos(theta(b0 + i), s, c);
       term[i] = c;
     }
     for (std::size_t i = 0; i < n; i += 4) {
@@ -38,10 +42,21 @@ double sum_cosines(const double* kx, const double* ky, const double* kz, const d
   double sum = combine4(acc);
   for (std::size_t i = whole; i < m; ++i) {
     double s = 0.0, c = 0.0;
-    fast_sincos(kx[i] * x + ky[i] * y + kz[i] * z + phase[i], s, c);
+    fast_sincos(theta(i), s, c);
     sum += c;
   }
   return sum;
+}
+
+RFTAXIS_SIMD_CLONES
+double sum_cosines_3d(const double* kx, const double* ky, const double* kz, const double* phase, std::size_t m,
+                      double x, double y, double z) {
+  return sum_cosines<false>(kx, ky, kz, phase, m, x, y, z);
+}
+RFTAXIS_SIMD_CLONES
+double sum_cosines_planar(const double* kx, const double* ky, const double* phase, std::size_t m, double x,
+                          double y) {
+  return sum_cosines<true>(kx, ky, nullptr, phase, m, x, y, 0.0);
 }
 
 }  // namespace
@@ -95,8 +110,10 @@ double CorrelatedShadowing::value_db(const Vec3& x) const {
   if (phase_.empty()) return 0.0;
   // |k_m . x + phi_m| <= |k_m| |x| + 2 pi; beyond the fast kernel's range use libm.
   if (!(k_max_ * x.norm() + 2.0 * kPi <= kFastSincosMaxPhase)) return value_db_reference(x);
-  return amplitude_db_ * sum_cosines(kx_.data(), ky_.data(), kz_.data(), phase_.data(), phase_.size(),
-                                     x.x(), x.y(), x.z());
+  if (x.z() == 0.0)  // a ground robot's plane
+    return amplitude_db_ * sum_cosines_planar(kx_.data(), ky_.data(), phase_.data(), phase_.size(), x.x(), x.y());
+  return amplitude_db_ * sum_cosines_3d(kx_.data(), ky_.data(), kz_.data(), phase_.data(), phase_.size(), x.x(),
+                                        x.y(), x.z());
 }
 
 double CorrelatedShadowing::value_db_reference(const Vec3& x) const {

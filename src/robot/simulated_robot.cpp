@@ -137,7 +137,10 @@ void SimulatedRobot::poll(double until_s, std::vector<RssiReading>& out) {
     if (platform_.flying && platform_.hover_jitter_m > 0.0)
       for (int i = 0; i < platform_.dimensions; ++i) antenna[i] += platform_.hover_jitter_m * sensor_rng_.normal();
     ++truth_.packets_sent;
-    const auto reading = receiver_.read_dbm(channel_->received_dbm(node, antenna), sensor_rng_);
+    // A lost packet's field is never observed: it is not computed (the draws are those of read_dbm).
+    const radio::Receiver::PacketDraw draw = receiver_.draw(sensor_rng_);
+    if (draw.dropped) continue;
+    const auto reading = receiver_.reading(channel_->received_dbm(node, antenna), draw);
     if (!reading) continue;
     ++truth_.packets_received;
     out.push_back({t, static_cast<std::uint32_t>(node), *reading});

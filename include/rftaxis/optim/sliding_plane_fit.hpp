@@ -82,8 +82,19 @@ class SlidingPlaneFit {
   bool prepare(Prepared& w);
   double median_abs_residual(const Prepared& w, double c, const std::array<double, kMaxSpatialDim>& g, double& guess);
   void deficit_sums_of(const Prepared& w, double k, double* d, detail::PassPlane* plane = nullptr);
-  void subtract_deficit(const Prepared& w, const double* d, Small& normal, SmallVector& rhs) const;
-  void finish(const Prepared& w, const Eigen::LDLT<Small>& normal, const SmallVector& beta, double scale,
+  // The passes at the fixed size of P dimensions.
+  template <int P>
+  using Normal = Eigen::Matrix<double, P + 1, P + 1>;
+  template <int P>
+  using UnknownVector = Eigen::Matrix<double, P + 1, 1>;
+  template <int P>
+  bool robust_passes(const Prepared& w, PlaneFit& out);
+  template <int P>
+  bool tracking_pass(const Prepared& w, PlaneFit& out);
+  template <int P>
+  void subtract_deficit(const Prepared& w, const double* d, Normal<P>& normal, UnknownVector<P>& rhs) const;
+  template <int P>
+  void finish(const Prepared& w, const Eigen::LDLT<Normal<P>>& normal, const UnknownVector<P>& beta, double scale,
               PlaneFit& out) const;
   void remember(const PlaneFit& fit);
 

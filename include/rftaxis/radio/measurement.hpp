@@ -40,6 +40,16 @@ class Receiver {
   /// Reading for a packet whose true received power is true_dbm; nullopt if it was lost.
   /// Always draws the same number of variates (3), so streams stay aligned.
   std::optional<double> read_dbm(double true_dbm, Rng& rng) const;
+  /// The random part of one packet's reception: the noise it gets and whether it is lost, drawn as
+  /// read_dbm draws them. read_dbm(p, rng) is reading(p, draw(rng)): a simulator may skip the
+  /// field of a packet that is lost anyway (its true power is never observed).
+  struct PacketDraw {
+    double noise_db = 0.0;
+    bool dropped = false;
+  };
+  PacketDraw draw(Rng& rng) const;
+  /// The reading of a packet of true power true_dbm given its draw; nullopt if it was lost.
+  std::optional<double> reading(double true_dbm, const PacketDraw& d) const;
   double packet_interval_s() const { return 1.0 / spec_.packet_rate_hz; }
   const MeasurementSpec& spec() const { return spec_; }
 
