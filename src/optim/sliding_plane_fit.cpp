@@ -247,14 +247,20 @@ SlidingPlaneFit::SlidingPlaneFit(int dimensions, PlaneFitOptions options)
 }
 
 void SlidingPlaneFit::add(const double* x, double y, double sign) {
-  sums_.n += sign;
-  sums_.y += sign * y;
-  for (int i = 0; i < p_; ++i) {
-    const double di = x[i] - anchor_[i];
-    sums_.d[i] += sign * di;
-    sums_.yd[i] += sign * y * di;
-    for (int k = 0; k < p_; ++k) sums_.dd[i][k] += sign * di * (x[k] - anchor_[k]);
-  }
+  // At the fixed dimension (unrolled: every packet comes in and goes out once).
+  const auto at = [&]<int P>() {
+    sums_.n += sign;
+    sums_.y += sign * y;
+    for (int i = 0; i < P; ++i) {
+      const double di = x[i] - anchor_[i];
+      sums_.d[i] += sign * di;
+      sums_.yd[i] += sign * y * di;
+      for (int k = 0; k < P; ++k) sums_.dd[i][k] += sign * di * (x[k] - anchor_[k]);
+    }
+  };
+  if (p_ == 1) at.template operator()<1>();
+  if (p_ == 2) at.template operator()<2>();
+  if (p_ == 3) at.template operator()<3>();
 }
 
 void SlidingPlaneFit::push_back(const VecN& position, double value) {
@@ -270,6 +276,7 @@ void SlidingPlaneFit::push_back(const VecN& position, double value) {
   add(x.data(), value, 1.0);
   ++updates_;
   ++since_warm_;
+  ++changes_;
 }
 
 void SlidingPlaneFit::pop_front() {
@@ -280,6 +287,7 @@ void SlidingPlaneFit::pop_front() {
   value_.pop_front();
   ++updates_;
   ++since_warm_;
+  ++changes_;
   if (empty()) sums_ = Moments{}, warm_ = false;
 }
 
@@ -289,6 +297,7 @@ void SlidingPlaneFit::clear() {
   sums_ = Moments{};
   updates_ = 0;
   warm_ = false;
+  ++changes_;
 }
 
 // The sums afresh, about the window's centroid.
@@ -409,20 +418,22 @@ void SlidingPlaneFit::finish(const Prepared& w, const Eigen::LDLT<Normal<P>>& no
   out.samples = static_cast<int>(w.count);
 }
 
-bool SlidingPlaneFit::fit_into(PlaneFit& out) {
+bool SlidingPlaneFit::fit_into(PlaneFit& out, Scale scale) {
+  deferred_.pending = false;
   Prepared w;
   if (!prepare(w)) return false;
   if (median_guess_.size() < static_cast<std::size_t>(options_.robust_iterations) + 1)
     median_guess_.resize(static_cast<std::size_t>(options_.robust_iterations) + 1, 0.0);
-  if (p_ == 1) return robust_passes<1>(w, out);
-  if (p_ == 2) return robust_passes<2>(w, out);
-  return robust_passes<3>(w, out);
+  if (p_ == 1) return robust_passes<1>(w, out, scale);
+  if (p_ == 2) return robust_passes<2>(w, out, scale);
+  return robust_passes<3>(w, out, scale);
 }
 
 // fit_plane's Huber IRLS from the least-squares start, each pass one residual loop (the scale)
-// and, but the last, one weight-deficit loop.
+// and, but the last, one weight-deficit loop; the last pass's residual loop (the reported scale)
+// waits for complete_scale when deferred.
 template <int P>
-bool SlidingPlaneFit::robust_passes(const Prepared& w, PlaneFit& out) {
+bool SlidingPlaneFit::robust_passes(const Prepared& w, PlaneFit& out, Scale when) {
   Normal<P> normal = w.full.template topLeftCorner<P + 1, P + 1>();
   UnknownVector<P> rhs = w.full_rhs.template head<P + 1>(), beta = UnknownVector<P>::Zero();
   Eigen::LDLT<Normal<P>> ldlt;
@@ -430,6 +441,12 @@ bool SlidingPlaneFit::robust_passes(const Prepared& w, PlaneFit& out) {
   for (int it = 0; it <= options_.robust_iterations; ++it) {
     ldlt.compute(normal);
     beta = ldlt.solve(rhs);
+    if (it == options_.robust_iterations && when == Scale::kDeferred) {
+      if (!beta.allFinite()) return false;
+      finish<P>(w, ldlt, beta, std::numeric_limits<double>::quiet_NaN(), out);
+      deferred_ = {true, changes_, w, normal};
+      return true;
+    }
     // Every residual, for the scale (axes beyond P hold zeros: their terms are exactly 0).
     std::array<double, kMaxSpatialDim> g{};
     for (int i = 0; i < P; ++i) g[i] = beta[1 + i];
@@ -446,7 +463,34 @@ bool SlidingPlaneFit::robust_passes(const Prepared& w, PlaneFit& out) {
   return true;
 }
 
+void SlidingPlaneFit::complete_scale(PlaneFit& out) {
+  if (!deferred_.pending) return;
+  if (deferred_.changes != changes_)
+    throw std::logic_error("SlidingPlaneFit::complete_scale: the window changed since the deferred fit");
+  deferred_.pending = false;
+  if (p_ == 1) return complete_scale_at<1>(out);
+  if (p_ == 2) return complete_scale_at<2>(out);
+  complete_scale_at<3>(out);
+}
+
+// The last pass's residual loop, and the covariance from its normal equations (factorised again:
+// the same bits as the factorisation the pass solved with).
+template <int P>
+void SlidingPlaneFit::complete_scale_at(PlaneFit& out) {
+  const Prepared& w = deferred_.w;
+  std::array<double, kMaxSpatialDim> g{};
+  for (int i = 0; i < P; ++i) g[i] = out.gradient[i];
+  const std::size_t last = static_cast<std::size_t>(options_.robust_iterations);
+  const double scale = 1.4826 * median_abs_residual(w, out.intercept, g, median_guess_[last]);
+  const Eigen::LDLT<Normal<P>> ldlt(Normal<P>(deferred_.normal.template topLeftCorner<P + 1, P + 1>()));
+  UnknownVector<P> beta;
+  beta[0] = out.intercept;
+  beta.template tail<P>() = out.gradient;
+  finish<P>(w, ldlt, beta, scale, out);
+}
+
 bool SlidingPlaneFit::track_into(PlaneFit& out) {
+  deferred_.pending = false;
   const bool cold = !warm_ || since_warm_ * 2 > size();
   if (cold) {
     if (!fit_into(out)) return false;

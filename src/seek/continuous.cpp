@@ -96,13 +96,6 @@ VecN random_unit(int p, Rng& rng) {
   return v / std::sqrt(norm2);
 }
 
-// A sample remembered for the peak check and the escape, with the path driven when it was heard.
-struct HistorySample {
-  double path_m;
-  VecN position;
-  double value;
-};
-
 // A candidate peak the check looked at.
 struct Peak {
   VecN centre;
@@ -111,7 +104,7 @@ struct Peak {
 
 // The direction of an escape leg from `from`: of 16 random directions, the one whose end point is
 // farthest from every position in the remembered path (toward where the robot has not been).
-VecN escape_direction(const SlidingBuffer<HistorySample>& history, const VecN& from, double leg_m, Rng& rng) {
+VecN escape_direction(std::span<const optim::PlaneSample> history, const VecN& from, double leg_m, Rng& rng) {
   const int p = static_cast<int>(from.size());
   VecN best;
   double best_score = -1.0;
@@ -212,7 +205,7 @@ class ContinuousTaxis {
   bool end_scripted_leg();
   bool orbit();
   void fit_and_steer();
-  void count_passes(const optim::PlaneFit& fit);
+  void count_passes(optim::PlaneFit& fit);
   void count_lingering();
   void maybe_arrive();
   bool near_rejected(const VecN& centre) const;
@@ -221,7 +214,6 @@ class ContinuousTaxis {
   void plan_ring();
   bool accept(std::span<const optim::PlaneSample> heard);
   void escape_from(const VecN& from);
-  std::vector<optim::PlaneSample> heard_samples() const;
   // The end of the run.
   VecN final_estimate() const;
   void stop_at(const VecN& estimate);
@@ -257,7 +249,8 @@ class ContinuousTaxis {
   optim::SlidingPlaneFit window_;              // the last window_m_ of path: the plane fit's samples
   SlidingBuffer<double> window_path_;          // the path driven when each of them was heard
   optim::PlaneFit fit_;                        // the window's last fit (storage reused)
-  SlidingBuffer<HistorySample> history_;       // the last history_m (when remember_)
+  SlidingBuffer<optim::PlaneSample> history_;  // the last history_m (when remember_): the peak check's samples
+  SlidingBuffer<double> history_path_;         // the path driven when each of them was heard
   std::deque<std::pair<double, VecN>> trail_;  // (path, position) of the last window (no arrival: the estimate)
 
   // Passes over the optimum.
@@ -423,7 +416,7 @@ void ContinuousTaxis::hear() {
   report_readings();
   for_each_observation(objective_, readings_, 1.0 / o_.packet_rate_hz, [this](double t, double value) {
     const VecN at = drive_.odometry_at(t);
-    if (remember_) history_.push_back({path_, at, value});
+    if (remember_) history_.push_back({at, value}), history_path_.push_back(path_);
     window_.push_back(at, value);
     window_path_.push_back(path_);
     ++out_.packets_used;
@@ -433,7 +426,8 @@ void ContinuousTaxis::hear() {
 void ContinuousTaxis::update_window() {
   while (!window_path_.empty() && window_path_.front() < path_ - window_m_)
     window_.pop_front(), window_path_.pop_front();
-  while (!history_.empty() && history_.front().path_m < path_ - o_.history_m) history_.pop_front();
+  while (!history_.empty() && history_path_.front() < path_ - o_.history_m)
+    history_.pop_front(), history_path_.pop_front();
   trail_.emplace_back(path_, here_);
   while (!trail_.empty() && trail_.front().first < path_ - window_m_) trail_.pop_front();
 }
@@ -549,7 +543,9 @@ bool ContinuousTaxis::orbit() {
 // Fit a plane to the window and turn toward its gradient at the bounded rate (no usable fit: hold
 // the heading). While seeking, the fit also says whether the robot has passed the optimum.
 void ContinuousTaxis::fit_and_steer() {
-  const bool fitted = o_.tracked_fit ? window_.track_into(fit_) : window_.fit_into(fit_);
+  // The residual scale (the fit's last pass over the window) only matters to the pass test, which
+  // asks for it when it can count (count_passes).
+  const bool fitted = o_.tracked_fit ? window_.track_into(fit_) : window_.fit_into(fit_, optim::SlidingPlaneFit::Scale::kDeferred);
   if (!fitted || !fit_.gradient.allFinite() || !(fit_.gradient.norm() > 0.0)) return;
   const VecN desired = ascend_ * fit_.gradient / fit_.gradient.norm();
   if (mode_ == Mode::kSeek) count_passes(fit_);
@@ -558,15 +554,18 @@ void ContinuousTaxis::fit_and_steer() {
 
 // Passed the optimum: the along-track slope (the best-determined component, the path spans the
 // whole window along it) is significantly downhill. Once per half window.
-void ContinuousTaxis::count_passes(const optim::PlaneFit& fit) {
+void ContinuousTaxis::count_passes(optim::PlaneFit& fit) {
   const double along = ascend_ * fit.gradient.dot(heading_);
+  // Uphill, or too soon after the last pass: no pass, whatever the scale (s.e. >= 0).
+  if (!(along < 0.0) || !(path_ - last_pass_path_ > 0.5 * window_m_)) return;
+  window_.complete_scale(fit);
   // The fit's covariance treats packets as independent; along a ground path the fading is
   // correlated over ~lambda/2, so only about path/(lambda/2) of them are: inflate the s.e.
   const double window_path = window_path_.back() - window_path_.front();
   const double independent = std::max(1.0, window_path / o_.decorrelation_m);
   const double inflation = std::sqrt(std::max(1.0, static_cast<double>(window_.size()) / independent));
   const double se_along = inflation * std::sqrt(std::max(0.0, heading_.dot(fit.covariance * heading_)));
-  if (along < -2.0 * se_along && path_ - last_pass_path_ > 0.5 * window_m_) {
+  if (along < -2.0 * se_along) {
     // Passes around one optimum come close together; a pass far from the previous one (a wall's
     // shadow edge, a shadowing bump left behind) starts the count again.
     const bool near_last = k_ > 0 && (here_ - last_pass_position_).norm() <= o_.window_m;
@@ -613,7 +612,7 @@ bool ContinuousTaxis::near_rejected(const VecN& centre) const {
 // The orbit around candidate_ is done (or its ring was driven): accept the peak (true), drive the
 // ring first, or reject it and escape.
 bool ContinuousTaxis::judge() {
-  const auto heard = heard_samples();
+  const std::span<const optim::PlaneSample> heard = history_.view();
   if (!check_peaks_) return accept(heard);
   const auto prom = peak_prominence_db(heard, candidate_, o_.prominence_radius_m, o_.min_ring_packets, ascend_);
   if (!prom && !verifying_) {  // too little heard around it: drive the ring, then judge again
@@ -661,19 +660,12 @@ bool ContinuousTaxis::accept(std::span<const optim::PlaneSample> heard) {
 
 // Reject the peak at `from`: a straight leg toward the least-visited direction, then seek anew.
 void ContinuousTaxis::escape_from(const VecN& from) {
-  const VecN d = escape_direction(history_, from, o_.escape_m, rng_);
+  const VecN d = escape_direction(history_.view(), from, o_.escape_m, rng_);
   waypoints_ = {from + o_.escape_m * d};
   verifying_ = false;
   mode_ = Mode::kScripted;
   k_ = 0;
   recent_.clear();
-}
-
-std::vector<optim::PlaneSample> ContinuousTaxis::heard_samples() const {
-  std::vector<optim::PlaneSample> heard;
-  heard.reserve(history_.size());
-  for (const auto& h : history_) heard.push_back({h.position, h.value});
-  return heard;
 }
 
 // ---- The end of the run.

@@ -275,8 +275,10 @@ std::optional<PeakFit> fit_log_distance_peak(std::span<const optim::PlaneSample>
       // The first pass shortlists cells and cores on at most kCoarseSamples of the samples (the
       // 0.25 m grid resolves the first harmonic, not the fading) and picks among them on all of
       // them; every pass then refines locally (a reweighting moves the minimum by centimetres).
-      if (pass == 0) shortlist_search(near, columns, fixed, o, q, core, best);
-      q = local_search(columns, fixed, q, 0.05, 3, o.search_radius_m, core, best);
+      if (pass == 0) {
+        shortlist_search(near, columns, fixed, o, q, core, best);
+        q = local_search(columns, fixed, q, 0.05, 3, o.search_radius_m, core, best);
+      }
       q = local_search(columns, fixed, q, 0.01, 3, o.search_radius_m, core, best);
     }
     if (!std::isfinite(best.cost)) return std::nullopt;

@@ -19,6 +19,7 @@
 #include <cmath>
 #include <deque>
 #include <limits>
+#include <stdexcept>
 #include <vector>
 
 #include "rftaxis/core/rng.hpp"
@@ -169,6 +170,45 @@ TEST(SlidingPlaneFit, SelectsTheMedianAmongTiedResiduals) {
     EXPECT_NEAR(tied_scale(20, 60, 20, second), 1.4826 * 2.0, 1e-9) << "a large tied block, fit " << 1 + second;
     EXPECT_NEAR(tied_scale(49, 2, 49, second), 1.4826 * 2.0, 1e-9) << "two pairs of twos, fit " << 1 + second;
   }
+}
+
+// A deferred scale is the same computation done later: bit for bit the fit of fit_into(out), along
+// a sliding window where the median guesses of the passes matter; a window changed in between is
+// refused, and nothing deferred leaves the fit as it is.
+TEST(SlidingPlaneFit, DeferredScaleIsTheImmediateOneBitForBit) {
+  Rng rng(23);
+  SlidingPlaneFit now(2), later(2);
+  PlaneFit a, b;
+  int compared = 0;
+  for (int j = 0; j < 3000; ++j) {
+    const double s = 0.01 * j;
+    Eigen::VectorXd x(2);
+    x << s, 0.3 * std::sin(s);
+    const double y = -50.0 + 2.0 * s + 3.0 * rng.normal() - (rng.uniform() < 0.1 ? 15.0 : 0.0);
+    now.push_back(x, y), later.push_back(x, y);
+    if (now.size() > 200) now.pop_front(), later.pop_front();
+    if (j % 3 != 0) continue;
+    const bool fitted = now.fit_into(a);
+    ASSERT_EQ(later.fit_into(b, SlidingPlaneFit::Scale::kDeferred), fitted);
+    if (!fitted) continue;
+    EXPECT_TRUE(std::isnan(b.residual_scale));
+    EXPECT_EQ(b.gradient, a.gradient);
+    EXPECT_EQ(b.intercept, a.intercept);
+    if (j % 2 == 0) {  // every other fit completed: the last pass's guess is then stale, as in use
+      later.complete_scale(b);
+      EXPECT_EQ(b.residual_scale, a.residual_scale) << j;
+      EXPECT_EQ(b.covariance, a.covariance) << j;
+      later.complete_scale(b);  // nothing left to do
+      EXPECT_EQ(b.residual_scale, a.residual_scale);
+      ++compared;
+    }
+  }
+  EXPECT_GT(compared, 400);
+  ASSERT_TRUE(later.fit_into(b, SlidingPlaneFit::Scale::kDeferred));
+  Eigen::VectorXd x(2);
+  x << 0.0, 1.0;
+  later.push_back(x, -60.0);
+  EXPECT_THROW(later.complete_scale(b), std::logic_error);
 }
 
 TEST(SlidingPlaneFit, RefusesWhatFitPlaneRefuses) {

@@ -10,10 +10,12 @@
 #include <optional>
 #include <span>
 
+#include "rftaxis/core/vec.hpp"
+
 namespace rftaxis::optim {
 
 struct PlaneSample {
-  Eigen::VectorXd position;  ///< where it was taken (any fixed frame, e.g. local odometry)
+  VecN position;  ///< where it was taken (any fixed frame, e.g. local odometry; 1 to 3 axes, no heap)
   double value = 0.0;
 };
 

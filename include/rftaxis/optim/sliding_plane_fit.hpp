@@ -26,6 +26,7 @@
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
 #include <array>
+#include <cstdint>
 #include <optional>
 #include <vector>
 
@@ -52,8 +53,18 @@ class SlidingPlaneFit {
 
   /// fit_plane of the window (nullopt: fewer than p + 2 samples, degenerate spread, non-finite).
   std::optional<PlaneFit> fit();
+  /// When fit_into gives the last pass's residual scale (and with it the covariance): at once, or
+  /// only when complete_scale asks for it. That scale is the median |residual| of the final plane,
+  /// a whole pass over the window that changes neither the plane nor the gradient; a controller
+  /// that needs it only now and then (the pass test of continuous taxis) defers it.
+  enum class Scale { kNow, kDeferred };
   /// The same, into `out` (its storage reused: no allocation after the first); false for nullopt.
-  bool fit_into(PlaneFit& out);
+  /// Deferred: out.residual_scale and out.covariance are NaN until complete_scale(out).
+  bool fit_into(PlaneFit& out, Scale scale = Scale::kNow);
+  /// The residual scale and covariance of the plane the last fit_into(out, Scale::kDeferred) gave,
+  /// bit for bit those fit_into(out) gives. Nothing to do when nothing was deferred; throws
+  /// std::logic_error when the window changed since.
+  void complete_scale(PlaneFit& out);
   /// The tracked fit (see above): one Huber pass from the last tracked plane, or fit_into() when
   /// there is none or more than half the window turned over since; false as fit_into().
   bool track_into(PlaneFit& out);
@@ -88,7 +99,9 @@ class SlidingPlaneFit {
   template <int P>
   using UnknownVector = Eigen::Matrix<double, P + 1, 1>;
   template <int P>
-  bool robust_passes(const Prepared& w, PlaneFit& out);
+  bool robust_passes(const Prepared& w, PlaneFit& out, Scale scale);
+  template <int P>
+  void complete_scale_at(PlaneFit& out);
   template <int P>
   bool tracking_pass(const Prepared& w, PlaneFit& out);
   template <int P>
@@ -108,6 +121,14 @@ class SlidingPlaneFit {
   std::size_t updates_ = 0;                     // pushes and pops since the last resum
   std::vector<double> abs_residuals_, select_;  // scratch
   std::vector<double> median_guess_;            // per IRLS pass, its last median |residual|
+  // A deferred scale: the window it was fitted on (changes_ then) and its final normal equations.
+  std::uint64_t changes_ = 0;  // pushes, pops and clears so far
+  struct Deferred {
+    bool pending = false;
+    std::uint64_t changes = 0;
+    Prepared w;
+    Small normal;
+  } deferred_;
   // The last tracked plane: y = intercept + gradient . (x - centroid), and its residual scale.
   bool warm_ = false;
   std::size_t since_warm_ = 0;  // pushes and pops since
