@@ -104,6 +104,7 @@ seek::EpisodeOptions episode_options(const Scenario& s, const radio::Channel& ch
   o.continuous.fit_peak = s.objective.kind == ObjectiveSpec::Kind::kSeek && c.fit_peak;
   o.continuous.peak_core_radii_m = c.peak_core_radii_m;  // the robot's assumption, not the world's
   o.continuous.tracked_fit = c.tracked_fit;
+  o.continuous.fit_tolerance_se = c.fit_tolerance_se;
   o.continuous.decorrelation_m = channel.wavelength_m() / 2.0;
   o.continuous.packet_rate_hz = s.measurement.packet_rate_hz;
   o.continuous.time_budget_s = s.taxis.time_budget_s;

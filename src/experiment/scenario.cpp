@@ -362,6 +362,9 @@ void read_taxis(const MapReader& top, Scenario& s) {
     cs.escape_m = c.number("escape_m", cs.escape_m);
     cs.fit_peak = c.boolean("fit_peak", cs.fit_peak);
     cs.tracked_fit = c.boolean("tracked_fit", cs.tracked_fit);
+    cs.fit_tolerance_se = c.number("fit_tolerance_se", cs.fit_tolerance_se);
+    c.check("fit_tolerance_se", cs.fit_tolerance_se >= 0.0 && cs.fit_tolerance_se <= 1.0,
+            "must be in [0, 1] standard errors (0 = always three passes)");
     if (c.has("peak_core_radii_m")) cs.peak_core_radii_m = c.number_list("peak_core_radii_m");
     c.check("peak_core_radii_m", !cs.peak_core_radii_m.empty() && cs.peak_core_radii_m.size() <= 16,
             "must list 1 to 16 radii");

@@ -39,17 +39,21 @@ std::optional<PlaneFit> fit_plane(std::span<const PlaneSample> samples, const Pl
   const double min_eig = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(scatter).eigenvalues().minCoeff();
   if (!(min_eig > options.min_spread2)) return std::nullopt;
 
-  Eigen::VectorXd w = Eigen::VectorXd::Ones(n), beta(p + 1), abs_r(n);
+  Eigen::VectorXd w = Eigen::VectorXd::Ones(n), beta = Eigen::VectorXd::Zero(p + 1), abs_r(n);
   Eigen::MatrixXd normal(p + 1, p + 1);
   double scale = 0.0;
   for (int it = 0; it <= options.robust_iterations; ++it) {
     const Eigen::MatrixXd wd = w.asDiagonal() * design;
     normal = design.transpose() * wd;
+    const Eigen::VectorXd before = beta;
     beta = normal.ldlt().solve(wd.transpose() * y);
+    const Eigen::VectorXd dg = (beta - before).tail(p);
+    const bool converged = it > 1 && options.step_tolerance_se > 0.0 &&
+                           std::sqrt(dg.dot(normal.bottomRightCorner(p, p) * dg)) < options.step_tolerance_se * scale;
     abs_r = (y - design * beta).cwiseAbs();
     const std::span<const double> r(abs_r.data(), static_cast<std::size_t>(n));
     scale = robust_scale(r);
-    if (it == options.robust_iterations || scale <= 0.0) break;
+    if (it == options.robust_iterations || converged || scale <= 0.0) break;
     huber_weights(r, options.huber_k * scale, std::span<double>(w.data(), static_cast<std::size_t>(n)));
   }
   if (!beta.allFinite()) return std::nullopt;

@@ -359,7 +359,8 @@ bool SlidingPlaneFit::prepare(Prepared& w) {
 }
 
 // The normal equations less the weight deficit d (as weight_deficit lays it out), at their fixed
-// size (P + 1 unknowns: Eigen's fixed-size LDLT is unrolled, the dynamic one loops).
+// size (P + 1 unknowns; solved by Eigen's fixed-size Cholesky, unrolled: every weight is positive
+// and the spread check passed, so they are positive definite).
 template <int P>
 void SlidingPlaneFit::subtract_deficit(const Prepared& w, const double* d, Normal<P>& normal,
                                        UnknownVector<P>& rhs) const {
@@ -403,7 +404,7 @@ double SlidingPlaneFit::median_abs_residual(const Prepared& w, double c, const s
 }
 
 template <int P>
-void SlidingPlaneFit::finish(const Prepared& w, const Eigen::LDLT<Normal<P>>& normal, const UnknownVector<P>& beta,
+void SlidingPlaneFit::finish(const Prepared& w, const Eigen::LLT<Normal<P>>& normal, const UnknownVector<P>& beta,
                              double scale, PlaneFit& out) const {
   // The gradient block of the inverse: the solves for the gradient's unit vectors only.
   const Eigen::Matrix<double, P + 1, P> gradient_columns =
@@ -436,15 +437,24 @@ template <int P>
 bool SlidingPlaneFit::robust_passes(const Prepared& w, PlaneFit& out, Scale when) {
   Normal<P> normal = w.full.template topLeftCorner<P + 1, P + 1>();
   UnknownVector<P> rhs = w.full_rhs.template head<P + 1>(), beta = UnknownVector<P>::Zero();
-  Eigen::LDLT<Normal<P>> ldlt;
+  Eigen::LLT<Normal<P>> cholesky;
   double scale = 0.0;
   for (int it = 0; it <= options_.robust_iterations; ++it) {
-    ldlt.compute(normal);
-    beta = ldlt.solve(rhs);
-    if (it == options_.robust_iterations && when == Scale::kDeferred) {
+    cholesky.compute(normal);
+    if (cholesky.info() != Eigen::Success) return false;  // not positive definite: no fit
+    const UnknownVector<P> step = -beta;
+    beta = cholesky.solve(rhs);
+    // Converged (PlaneFitOptions::step_tolerance_se): this pass moved the gradient by less than
+    // the tolerance in standard errors at the last pass's scale; it is the last.
+    const Eigen::Matrix<double, P, 1> moved = (step + beta).template tail<P>();
+    const bool last =
+        it == options_.robust_iterations ||
+        (it > 1 && options_.step_tolerance_se > 0.0 &&
+         std::sqrt(moved.dot(normal.template bottomRightCorner<P, P>() * moved)) < options_.step_tolerance_se * scale);
+    if (last && when == Scale::kDeferred) {
       if (!beta.allFinite()) return false;
-      finish<P>(w, ldlt, beta, std::numeric_limits<double>::quiet_NaN(), out);
-      deferred_ = {true, changes_, w, normal};
+      finish<P>(w, cholesky, beta, std::numeric_limits<double>::quiet_NaN(), out);
+      deferred_ = {true, changes_, it, w, normal};
       return true;
     }
     // Every residual, for the scale (axes beyond P hold zeros: their terms are exactly 0).
@@ -452,14 +462,14 @@ bool SlidingPlaneFit::robust_passes(const Prepared& w, PlaneFit& out, Scale when
     for (int i = 0; i < P; ++i) g[i] = beta[1 + i];
     // robust_scale: 1.4826 times the median, sought first within 5 % of this pass's last one.
     scale = 1.4826 * median_abs_residual(w, beta[0], g, median_guess_[static_cast<std::size_t>(it)]);
-    if (it == options_.robust_iterations || scale <= 0.0) break;
+    if (last || scale <= 0.0) break;
     // Huber: w_j = k / |r_j| where |r_j| > k; the deficit 1 - w_j of those samples comes off.
     double d[deficit_sums<kMaxSpatialDim>()] = {};
     deficit_sums_of(w, options_.huber_k * scale, d);
     subtract_deficit<P>(w, d, normal, rhs);
   }
   if (!beta.allFinite()) return false;
-  finish<P>(w, ldlt, beta, scale, out);
+  finish<P>(w, cholesky, beta, scale, out);
   return true;
 }
 
@@ -480,13 +490,13 @@ void SlidingPlaneFit::complete_scale_at(PlaneFit& out) {
   const Prepared& w = deferred_.w;
   std::array<double, kMaxSpatialDim> g{};
   for (int i = 0; i < P; ++i) g[i] = out.gradient[i];
-  const std::size_t last = static_cast<std::size_t>(options_.robust_iterations);
-  const double scale = 1.4826 * median_abs_residual(w, out.intercept, g, median_guess_[last]);
-  const Eigen::LDLT<Normal<P>> ldlt(Normal<P>(deferred_.normal.template topLeftCorner<P + 1, P + 1>()));
+  const auto pass = static_cast<std::size_t>(deferred_.pass);
+  const double scale = 1.4826 * median_abs_residual(w, out.intercept, g, median_guess_[pass]);
+  const Eigen::LLT<Normal<P>> cholesky(Normal<P>(deferred_.normal.template topLeftCorner<P + 1, P + 1>()));
   UnknownVector<P> beta;
   beta[0] = out.intercept;
   beta.template tail<P>() = out.gradient;
-  finish<P>(w, ldlt, beta, scale, out);
+  finish<P>(w, cholesky, beta, scale, out);
 }
 
 bool SlidingPlaneFit::track_into(PlaneFit& out) {
@@ -519,14 +529,15 @@ bool SlidingPlaneFit::tracking_pass(const Prepared& w, PlaneFit& out) {
   Normal<P> normal;
   UnknownVector<P> rhs;
   subtract_deficit<P>(w, d, normal, rhs);
-  const Eigen::LDLT<Normal<P>> ldlt(normal);
-  const UnknownVector<P> beta = ldlt.solve(rhs);
+  const Eigen::LLT<Normal<P>> cholesky(normal);
+  if (cholesky.info() != Eigen::Success) return false;
+  const UnknownVector<P> beta = cholesky.solve(rhs);
   if (!beta.allFinite()) return false;
   c = beta[0];
   for (int i = 0; i < P; ++i) g[i] = beta[1 + i];
   // The scale of the new plane's residuals (the reported one, and the next step's).
   scale = 1.4826 * median_abs_residual(w, c, g, track_guess_);
-  finish<P>(w, ldlt, beta, scale, out);
+  finish<P>(w, cholesky, beta, scale, out);
   return true;
 }
 

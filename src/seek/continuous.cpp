@@ -38,6 +38,8 @@ void ContinuousOptions::validate() const {
   if (!(follow_press_rad >= 0.0 && follow_press_rad < 1.5))
     throw Error("taxis.continuous.follow_press_rad: must be in [0, 1.5) rad");
   if (min_ring_packets < 1) throw Error("taxis.continuous.min_ring_packets: must be >= 1");
+  if (!(fit_tolerance_se >= 0.0 && fit_tolerance_se <= 1.0))
+    throw Error("taxis.continuous.fit_tolerance_se: must be in [0, 1] standard errors");
 }
 
 namespace {
@@ -94,6 +96,13 @@ VecN random_unit(int p, Rng& rng) {
     }
   } while (norm2 < 1e-18);
   return v / std::sqrt(norm2);
+}
+
+// The window fit: fit_plane's defaults, stopped early at the controller's tolerance.
+optim::PlaneFitOptions window_fit_options(const ContinuousOptions& o) {
+  optim::PlaneFitOptions f;
+  f.step_tolerance_se = o.fit_tolerance_se;
+  return f;
 }
 
 // A candidate peak the check looked at.
@@ -302,7 +311,7 @@ ContinuousTaxis::ContinuousTaxis(const Objective& objective, const ContinuousOpt
       check_peaks_(options.min_prominence_db > 0.0),
       remember_(check_peaks_ || options.fit_peak),
       heading_(random_unit(p_, rng)),
-      window_(p_),
+      window_(p_, window_fit_options(options)),
       last_pass_position_(VecN::Zero(p_)) {
   out_.prominence_db = std::numeric_limits<double>::quiet_NaN();
 }

@@ -3,6 +3,7 @@
 
 #include <Eigen/Dense>
 #include <cmath>
+#include <cstdio>
 #include <vector>
 
 #include "rftaxis/core/rng.hpp"
@@ -87,6 +88,60 @@ TEST(PlaneFit, RobustToOutliers) {
   const double plain = fit_plane(samples, ls)->gradient.x();
   const double robust = fit_plane(samples)->gradient.x();
   EXPECT_LT(std::abs(robust - 2.0), 0.5 * std::abs(plain - 2.0));
+}
+
+// Stopping the IRLS passes once a reweighting after the first moves the gradient by less than t of
+// its standard errors (step_tolerance_se) gives up the rest of a geometric approach to the fixed
+// point: Huber IRLS contracts by rho ~ 0.25 per pass here, so the one skipped pass would have moved
+// the gradient by about rho t. Windows like the controller's: a weaving 3 m path, 270 readings of a
+// log-distance field with Rayleigh fading in dB (10 log10 of an Exp(1) power: the long lower tail
+// the Huber weights act on) and 2 dB noise. Asserted over 400 windows at t = 0.1: the stopped
+// gradient lies on average within t / 2 of the three-pass one (in the latter's covariance: rho
+// below 1/2), its squared error about the true gradient is no larger on average than 1 % above the
+// three-pass one's plus 3 standard errors of the paired difference, and a quarter of the fits at
+// least do stop early (else the option did nothing). Stopping after the first reweighting instead
+// (the scale not yet settled) lies 0.08 away on average and fails.
+TEST(PlaneFit, StoppingAtAToleranceStaysCloseToTheFullPasses) {
+  Rng rng(29);
+  PlaneFitOptions stopped;
+  stopped.step_tolerance_se = 0.1;
+  const Eigen::Vector2d node(25.0, 15.0);
+  std::vector<double> distance, excess;
+  int differ = 0;
+  for (int w = 0; w < 400; ++w) {
+    const double heading = rng.uniform(0.0, 6.283);
+    const Eigen::Vector2d along(std::cos(heading), std::sin(heading)), lateral(-along.y(), along.x());
+    const Eigen::Vector2d start(rng.uniform(-10, 10), rng.uniform(-10, 10));
+    std::vector<PlaneSample> samples;
+    Eigen::Vector2d centroid = Eigen::Vector2d::Zero();
+    for (int j = 0; j < 270; ++j) {
+      const double s = 3.0 * j / 270.0;
+      const Eigen::Vector2d x = start + s * along + 0.25 * std::sin(2.0 * 3.14159265 * s / 1.5) * lateral;
+      const double fading_db = 10.0 * std::log10(-std::log(1.0 - rng.uniform()));
+      samples.push_back({x, -40.0 - 30.0 * std::log10((x - node).norm()) + fading_db + 2.0 * rng.normal()});
+      centroid += x / 270.0;
+    }
+    const Eigen::Vector2d truth = -30.0 / std::log(10.0) * (centroid - node) / (centroid - node).squaredNorm();
+    const auto full = fit_plane(samples);
+    const auto early = fit_plane(samples, stopped);
+    ASSERT_TRUE(full && early);
+    const Eigen::Matrix2d info = full->covariance.inverse();
+    const Eigen::Vector2d dg = early->gradient - full->gradient, ef = full->gradient - truth,
+                          ee = early->gradient - truth;
+    distance.push_back(std::sqrt(dg.dot(info * dg)));
+    excess.push_back(ee.dot(info * ee) - 1.01 * ef.dot(info * ef));
+    differ += dg.norm() > 0.0;
+  }
+  const auto n = static_cast<double>(excess.size());
+  double mean_distance = 0.0, mean = 0.0, ss = 0.0;
+  for (std::size_t i = 0; i < excess.size(); ++i) mean_distance += distance[i] / n, mean += excess[i] / n;
+  for (const double e : excess) ss += (e - mean) * (e - mean);
+  const double se = std::sqrt(ss / (n - 1) / n);
+  std::printf("%d of %.0f fits stopped early; mean distance to the three-pass fit %.4f s.e.; excess %.4f (s.e. %.4f)\n",
+              differ, n, mean_distance, mean, se);
+  EXPECT_GT(differ, static_cast<int>(n) / 4);
+  EXPECT_LT(mean_distance, stopped.step_tolerance_se / 2);
+  EXPECT_LT(mean, 3.0 * se);
 }
 
 TEST(PlaneFit, RefusesDegenerateGeometry) {

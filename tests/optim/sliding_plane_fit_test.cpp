@@ -36,9 +36,9 @@ struct Worst {
 // A robot's path: heading turning at random, a lateral weave (a helix in 3D) of 0.2 m over 6 m,
 // 30 samples per second at 0.5 m/s, starting 30 m from the origin; values of a log-distance node
 // 40 m away with 2 dB noise and, one sample in ten, a fading null 5-25 dB deep.
-Worst slide(int p, std::uint64_t seed) {
+Worst slide(int p, std::uint64_t seed, const PlaneFitOptions& options = {}) {
   Rng rng(seed);
-  SlidingPlaneFit sliding(p);
+  SlidingPlaneFit sliding(p, options);
   std::deque<PlaneSample> window;
   std::deque<double> window_path;
   Eigen::VectorXd centre = Eigen::VectorXd::Constant(p, 30.0), node = Eigen::VectorXd::Constant(p, 60.0);
@@ -70,7 +70,7 @@ Worst slide(int p, std::uint64_t seed) {
     }
     if (step % 7 != 0) continue;
     const std::vector<PlaneSample> samples(window.begin(), window.end());
-    const auto exact = fit_plane(samples);
+    const auto exact = fit_plane(samples, options);
     const auto fast = sliding.fit();
     EXPECT_EQ(exact.has_value(), fast.has_value()) << "step " << step;
     if (!exact || !fast) {
@@ -209,6 +209,20 @@ TEST(SlidingPlaneFit, DeferredScaleIsTheImmediateOneBitForBit) {
   x << 0.0, 1.0;
   later.push_back(x, -60.0);
   EXPECT_THROW(later.complete_scale(b), std::logic_error);
+}
+
+// Stopped at a step tolerance (the controller's default) the two stop at the same pass, so they
+// still agree up to rounding (a step within rounding of the tolerance could split them: never
+// seen, and about 1e-9 likely per fit).
+TEST(SlidingPlaneFit, EqualsTheExactRefitUpToRoundingWhenStoppedEarly) {
+  PlaneFitOptions stopped;
+  stopped.step_tolerance_se = 0.1;
+  for (const auto& [p, seed] : {std::pair{2, 6u}, std::pair{3, 7u}}) {
+    const Worst w = slide(p, seed, stopped);
+    EXPECT_GT(w.compared, 500);
+    std::printf("%dD seed %u, stopped at 0.1 s.e.: %d fits compared, worst |dbeta| / bound = %.3g\n", p, seed,
+                w.compared, w.ratio);
+  }
 }
 
 TEST(SlidingPlaneFit, RefusesWhatFitPlaneRefuses) {

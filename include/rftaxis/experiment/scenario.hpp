@@ -79,6 +79,9 @@ struct ContinuousSpec {
   /// The peak fit's near-field core radii [m]: the robot's own assumption (seek::PeakFitOptions).
   std::vector<double> peak_core_radii_m = {0.25, 0.5, 1.0, 2.0};
   bool tracked_fit = false;  ///< one IRLS pass per control step (seek::ContinuousOptions::tracked_fit)
+  /// The window fit stops its IRLS passes once one moves the gradient by less than this many
+  /// standard errors (seek::ContinuousOptions::fit_tolerance_se; 0: always three passes).
+  double fit_tolerance_se = 0.1;
 };
 
 struct TaxisSpec {

@@ -21,6 +21,13 @@ struct PlaneSample {
 
 struct PlaneFitOptions {
   int robust_iterations = 3;  ///< IRLS passes after the ordinary LS start (0 = plain LS)
+  /// Stop the passes early once one moves the gradient by less than this many of its standard
+  /// errors: d = sqrt(dg' G dg) / s, G the gradient block of X'WX and s the scale the pass's
+  /// weights used (d bounds the step's Mahalanobis length under the gradient's covariance
+  /// s^2 [(X'WX)^-1]_gg from above). 0: always robust_iterations passes. IRLS contracts by a
+  /// factor rho ~ 0.2 per pass here, so the gradient then lies within about rho / (1 - rho) tol
+  /// standard errors of the converged one (docs/performance.md).
+  double step_tolerance_se = 0.0;
   double huber_k = 1.345;     ///< Huber threshold in units of the robust scale (95 % Gaussian efficiency)
   /// Smallest eigenvalue of the position scatter per sample [x-unit^2] below which the geometry
   /// does not determine every gradient component (no excitation in some direction).

@@ -107,7 +107,7 @@ class SlidingPlaneFit {
   template <int P>
   void subtract_deficit(const Prepared& w, const double* d, Normal<P>& normal, UnknownVector<P>& rhs) const;
   template <int P>
-  void finish(const Prepared& w, const Eigen::LDLT<Normal<P>>& normal, const UnknownVector<P>& beta, double scale,
+  void finish(const Prepared& w, const Eigen::LLT<Normal<P>>& normal, const UnknownVector<P>& beta, double scale,
               PlaneFit& out) const;
   void remember(const PlaneFit& fit);
 
@@ -126,6 +126,7 @@ class SlidingPlaneFit {
   struct Deferred {
     bool pending = false;
     std::uint64_t changes = 0;
+    int pass = 0;  // the last pass
     Prepared w;
     Small normal;
   } deferred_;

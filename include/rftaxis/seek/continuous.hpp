@@ -69,6 +69,10 @@ struct ContinuousOptions {
   /// (track_into), about 1.35x cheaper episodes but, on the office scenario, 1-3 points less
   /// success (docs/performance.md).
   bool tracked_fit = false;
+  /// The window fit's IRLS stops once a pass moves the gradient by less than this many standard
+  /// errors (PlaneFitOptions::step_tolerance_se; 0: always three passes). At 0.1 the gradient lies
+  /// within about 0.03 standard errors of the three-pass one, and most fits need two passes.
+  double fit_tolerance_se = 0.1;
   double follow_limit_m = 20.0;      ///< boundary following longer than this: leave the wall
   double follow_press_rad = 0.5;     ///< following: heading into the wall by this angle (keeps contact)
   double follow_turn_radius_m = 0.3; ///< following, contact lost: arc toward the wall at this radius
