@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <set>
+#include <stdexcept>
 
 #include "rftaxis/core/error.hpp"
 #include "rftaxis/core/rng.hpp"
@@ -91,6 +92,23 @@ double Channel::mean_dbm(std::size_t node, const Vec3& x) const {
                            shadowing_db(node, x);
   // An isotropic antenna adds nothing: skip it, so that such a field is bit for bit the same as before.
   return nodes_[node].antenna.isotropic() ? level_dbm : level_dbm + antenna_gain_db(node, x);
+}
+
+void Channel::mean_dbm_on_grid(std::size_t node, std::span<const double> xs, std::span<const double> ys, double z,
+                               std::span<double> out) const {
+  const std::size_t nx = xs.size();
+  if (out.size() != nx * ys.size()) throw std::invalid_argument("Channel::mean_dbm_on_grid: out is not xs x ys");
+  if (measured(node) != nullptr || !nodes_[node].antenna.isotropic()) {
+    for (std::size_t j = 0; j < ys.size(); ++j)
+      for (std::size_t i = 0; i < nx; ++i) out[j * nx + i] = mean_dbm(node, Vec3(xs[i], ys[j], z));
+    return;
+  }
+  shadowing_[node].values_on_grid_db(xs, ys, z, out);
+  for (std::size_t j = 0; j < ys.size(); ++j)
+    for (std::size_t i = 0; i < nx; ++i) {
+      const Vec3 x(xs[i], ys[j], z);
+      out[j * nx + i] = nodes_[node].tx_power_dbm - path_loss_db(node, x) - wall_loss_db(node, x) + out[j * nx + i];
+    }
 }
 
 double Channel::received_dbm(std::size_t node, const Vec3& x) const {

@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "rftaxis/core/error.hpp"
 #include "rftaxis/core/units.hpp"
@@ -114,6 +116,39 @@ double CorrelatedShadowing::value_db(const Vec3& x) const {
     return amplitude_db_ * sum_cosines_planar(kx_.data(), ky_.data(), phase_.data(), phase_.size(), x.x(), x.y());
   return amplitude_db_ * sum_cosines_3d(kx_.data(), ky_.data(), kz_.data(), phase_.data(), phase_.size(), x.x(),
                                         x.y(), x.z());
+}
+
+void CorrelatedShadowing::values_on_grid_db(std::span<const double> xs, std::span<const double> ys, double z,
+                                            std::span<double> out) const {
+  const std::size_t nx = xs.size(), ny = ys.size(), m = phase_.size();
+  if (out.size() != nx * ny) throw std::invalid_argument("CorrelatedShadowing::values_on_grid_db: out is not xs x ys");
+  std::fill(out.begin(), out.end(), 0.0);
+  if (m == 0 || nx == 0 || ny == 0) return;
+  double x_max = 0.0, yz_max = 0.0;
+  for (const double x : xs) x_max = std::max(x_max, std::abs(x));
+  for (const double y : ys) yz_max = std::max(yz_max, std::abs(y) + std::abs(z));
+  if (!(k_max_ * (x_max + yz_max) + 2.0 * kPi <= kFastSincosMaxPhase)) {  // beyond the fast kernel: point by point
+    for (std::size_t j = 0; j < ny; ++j)
+      for (std::size_t i = 0; i < nx; ++i) out[j * nx + i] = value_db_reference(Vec3(xs[i], ys[j], z));
+    return;
+  }
+  // Per component: cos and sin of k_x x along the x lines, of k_y y + k_z z + phi along the y lines.
+  std::vector<double> cos_a(m * nx), sin_a(m * nx), cos_b(m * ny), sin_b(m * ny);
+  for (std::size_t c = 0; c < m; ++c) {
+    for (std::size_t i = 0; i < nx; ++i) fast_sincos(kx_[c] * xs[i], sin_a[c * nx + i], cos_a[c * nx + i]);
+    for (std::size_t j = 0; j < ny; ++j)
+      fast_sincos(ky_[c] * ys[j] + kz_[c] * z + phase_[c], sin_b[c * ny + j], cos_b[c * ny + j]);
+  }
+  for (std::size_t j = 0; j < ny; ++j) {
+    double* row = out.data() + j * nx;
+    for (std::size_t c = 0; c < m; ++c) {
+      const double cb = cos_b[c * ny + j], sb = sin_b[c * ny + j];
+      const double* ca = cos_a.data() + c * nx;
+      const double* sa = sin_a.data() + c * nx;
+      for (std::size_t i = 0; i < nx; ++i) row[i] += ca[i] * cb - sa[i] * sb;
+    }
+    for (std::size_t i = 0; i < nx; ++i) row[i] *= amplitude_db_;
+  }
 }
 
 double CorrelatedShadowing::value_db_reference(const Vec3& x) const {

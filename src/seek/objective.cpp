@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <vector>
 
 namespace rftaxis::seek {
 
@@ -26,18 +28,28 @@ Vec3 large_scale_optimum(const Objective& objective, const radio::Channel& chann
                          int dims, double resolution_m) {
   if (const auto* s = std::get_if<SeekObjective>(&objective)) return channel.node(s->node).position;
   // Minimise g on a grid (z at every resolution step too in 3D), then refine by pattern search.
+  // The grid's fields come a layer at a time (Channel::mean_dbm_on_grid: equal to mean_dbm up to
+  // rounding), the refinement's point by point.
   auto g = [&](const Vec3& x) { return large_scale_value(objective, channel, x); };
+  const auto& bridge = std::get<BridgeObjective>(objective);
   Vec3 best = lo;
   double best_g = std::numeric_limits<double>::infinity();
   const double step = resolution_m;
+  std::vector<double> xs, ys;
+  for (double x = lo.x(); x <= hi.x(); x += step) xs.push_back(x);
+  for (double y = lo.y(); y <= hi.y(); y += step) ys.push_back(y);
+  std::vector<double> fa(xs.size() * ys.size()), fb(fa.size());
   const int nz = dims == 3 ? std::max(1, static_cast<int>((hi.z() - lo.z()) / (4 * step))) : 0;
-  for (int iz = 0; iz <= nz; ++iz)
-    for (double y = lo.y(); y <= hi.y(); y += step)
-      for (double x = lo.x(); x <= hi.x(); x += step) {
-        const Vec3 p(x, y, dims == 3 ? lo.z() + (hi.z() - lo.z()) * iz / std::max(1, nz) : 0.0);
-        const double v = g(p);
-        if (v < best_g) best_g = v, best = p;
+  for (int iz = 0; iz <= nz; ++iz) {
+    const double z = dims == 3 ? lo.z() + (hi.z() - lo.z()) * iz / std::max(1, nz) : 0.0;
+    channel.mean_dbm_on_grid(bridge.a, xs, ys, z, fa);
+    channel.mean_dbm_on_grid(bridge.b, xs, ys, z, fb);
+    for (std::size_t j = 0; j < ys.size(); ++j)
+      for (std::size_t i = 0; i < xs.size(); ++i) {
+        const double v = combine(objective, fa[j * xs.size() + i], fb[j * xs.size() + i]);
+        if (v < best_g) best_g = v, best = Vec3(xs[i], ys[j], z);
       }
+  }
   for (double h = step / 2; h > 1e-4; h /= 2) {
     bool improved = true;
     while (improved) {

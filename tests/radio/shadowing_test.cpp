@@ -2,6 +2,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <limits>
 #include <vector>
 
 #include "rftaxis/core/error.hpp"
@@ -118,6 +120,41 @@ TEST(Shadowing, DeterministicInSpaceAndSeed) {
   EXPECT_EQ(b.value_db(x), first);
   EXPECT_NE(c.value_db(x), first);
 }
+
+// The grid evaluation (angle addition per component) against value_db point by point, to rounding:
+// per component the arguments differ by at most 4 eps (|k_x x| + |k_y y| + |k_z z| + |phi|) (their
+// sums rounded in another grouping) and each sine and cosine is within 2.3e-16 of the exact value
+// (fast_math.hpp), the product formula adding 4 of those and 3 roundings; the two sums of M terms
+// of magnitude <= 1 differ by at most 2 M^2 eps more. A sign slip in the formula is off by O(sigma).
+void expect_grid_equals_points(int dims, double z) {
+  Rng rng(41);
+  const ShadowingSpec spec{4.0, 5.0, 256};
+  const auto s = CorrelatedShadowing::realize(spec, dims, rng);
+  std::vector<double> xs, ys;
+  for (double x = -3.0; x <= 31.0; x += 0.37) xs.push_back(x);
+  for (double y = 0.0; y <= 17.0; y += 0.53) ys.push_back(y);
+  std::vector<double> grid(xs.size() * ys.size());
+  s.values_on_grid_db(xs, ys, z, grid);
+  const double eps = std::numeric_limits<double>::epsilon();
+  const auto m = static_cast<double>(s.phase().size());
+  double worst = 0.0;
+  for (std::size_t j = 0; j < ys.size(); ++j)
+    for (std::size_t i = 0; i < xs.size(); ++i) {
+      double bound = 2.0 * m * m * eps;
+      for (std::size_t c = 0; c < s.phase().size(); ++c)
+        bound += 4.0 * eps * (std::abs(s.kx()[c] * xs[i]) + std::abs(s.ky()[c] * ys[j]) + std::abs(s.kz()[c] * z) +
+                              std::abs(s.phase()[c])) +
+                 6.0 * 2.3e-16 + 3.0 * eps;
+      bound *= s.amplitude_db();
+      const double diff = std::abs(grid[j * xs.size() + i] - s.value_db(Vec3(xs[i], ys[j], z)));
+      EXPECT_LE(diff, bound) << "at (" << xs[i] << ", " << ys[j] << ", " << z << ")";
+      worst = std::max(worst, diff / bound);
+    }
+  std::printf("%dD grid of %zu points: worst difference %.3g of the bound\n", dims, grid.size(), worst);
+}
+
+TEST(Shadowing, GridEvaluationEqualsPointsUpToRounding2D) { expect_grid_equals_points(2, 0.0); }
+TEST(Shadowing, GridEvaluationEqualsPointsUpToRounding3D) { expect_grid_equals_points(3, 2.5); }
 
 TEST(Shadowing, NoShadowingIsZero) {
   const CorrelatedShadowing none;

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -70,6 +71,11 @@ class Channel {
   /// Large-scale received power [dBm]: path loss, antenna, walls, shadowing; no small-scale fading. For a
   /// node with a measured field, that field's mean instead (radio/measured_field.hpp).
   double mean_dbm(std::size_t node, const Vec3& x) const;
+  /// mean_dbm at every (xs[i], ys[j], z), into out[j * xs.size() + i]: the shadowing of the whole
+  /// grid at once (CorrelatedShadowing::values_on_grid_db), the rest point by point. Equal to
+  /// mean_dbm up to rounding; for the optimum's grid search, not for readings.
+  void mean_dbm_on_grid(std::size_t node, std::span<const double> xs, std::span<const double> ys, double z,
+                        std::span<double> out) const;
   /// The node's measured field, or null.
   const MeasuredField* measured(std::size_t node) const {
     return node < measured_.size() ? measured_[node].get() : nullptr;

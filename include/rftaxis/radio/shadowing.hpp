@@ -46,6 +46,13 @@ class CorrelatedShadowing {
   double value_db(const Vec3& x) const;
   /// The same sum with std::cos and one running sum (the reference for tests and benchmarks).
   double value_db_reference(const Vec3& x) const;
+  /// value_db at every (xs[i], ys[j], z), into out[j * xs.size() + i], by the angle-addition
+  /// formula cos(a + b) = cos a cos b - sin a sin b with a = k_x x, b = k_y y + k_z z + phi: one
+  /// sine and cosine per component and grid line instead of per point, so a whole grid costs
+  /// about what (xs + ys) points do. Equal to value_db up to rounding (a few ulp of the sum);
+  /// for searches over a grid, not for the readings.
+  void values_on_grid_db(std::span<const double> xs, std::span<const double> ys, double z,
+                         std::span<double> out) const;
   double sigma_db() const { return sigma_db_; }
 
   // Read-only view of the realisation, for samplers that evaluate it another way.
