@@ -6,7 +6,8 @@
 
 For every scenario and algorithm runs `rftaxis simulate --runs N --threads 1 --quiet --json` of
 BASE and of NEW alternately (BASE, NEW, BASE, NEW, ...), `rounds` times, so both see the same
-machine load, and takes each process's CPU time (user + system, from wait4). Both binaries run
+machine load, and takes each process's CPU time (user + system, from wait4), after one untimed
+warm-up process of each (the first process of a freshly written binary pays its page faults). Both binaries run
 the same N episodes (indices 0 .. N-1 on the scenario's seed): unlike a Google Benchmark rate,
 whose iteration count depends on the speed, the ratio compares like with like. Prints, per
 scenario and algorithm, the CPU ms per episode of every round, the ratio BASE / NEW of every round
@@ -44,6 +45,8 @@ def main():
     ap.add_argument("--rounds", type=int, default=5)
     ap.add_argument("--new-set", action="append", default=[], metavar="KEY=VALUE",
                     help="a scenario override for NEW only (a key BASE does not know; repeatable)")
+    ap.add_argument("--warmup-runs", type=int, default=2,
+                    help="episodes each binary runs once, untimed, before the rounds (0: none)")
     a = ap.parse_args()
     here = os.path.dirname(os.path.abspath(__file__))
     scenarios = a.scenario or [os.path.join(here, "scenarios", "office_ground.yaml")]
@@ -54,6 +57,9 @@ def main():
     for scenario in scenarios:
         for algorithm in algorithms:
             base, new = [], []
+            if a.warmup_runs > 0:  # the first process of a binary pays its page faults: not timed
+                cpu_seconds(a.base, scenario, algorithm, a.warmup_runs)
+                cpu_seconds(a.new, scenario, algorithm, a.warmup_runs, a.new_set)
             for r in range(a.rounds):
                 tb, jb = cpu_seconds(a.base, scenario, algorithm, a.runs)
                 tn, jn = cpu_seconds(a.new, scenario, algorithm, a.runs, a.new_set)

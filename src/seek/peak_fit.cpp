@@ -279,7 +279,7 @@ std::optional<PeakFit> fit_log_distance_peak(std::span<const optim::PlaneSample>
         shortlist_search(near, columns, fixed, o, q, core, best);
         q = local_search(columns, fixed, q, 0.05, 3, o.search_radius_m, core, best);
       }
-      q = local_search(columns, fixed, q, 0.01, 3, o.search_radius_m, core, best);
+      q = local_search(columns, fixed, q, 0.01, pass == 0 ? 3 : 2, o.search_radius_m, core, best);
     }
     if (!std::isfinite(best.cost)) return std::nullopt;
     std::vector<double> r(near.size());
