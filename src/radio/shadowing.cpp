@@ -1,6 +1,7 @@
 #include "rftaxis/radio/shadowing.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -48,6 +49,45 @@ template <bool Planar>
     sum += c;
   }
   return sum;
+}
+
+// The probes' sums: sum_m cos(t_m +- d_{m,i}) = sum_m cos t_m cos d -+ sin t_m sin d for each axis i,
+// the sines and cosines of t_m element-wise in chunks (vectorised), the sums in four lanes.
+RFTAXIS_SIMD_CLONES
+void probe_sums(const double* kx, const double* ky, const double* kz, const double* phase, std::size_t m, double x,
+                double y, double z, const double* cos_step, const double* sin_step, std::size_t axes, double* plus,
+                double* minus) {
+  constexpr std::size_t kChunk = 64;
+  const std::size_t whole = m / 4 * 4;
+  Lanes4 p[3], q[3];
+  for (std::size_t a = 0; a < 3; ++a) p[a] = Lanes4{0, 0, 0, 0}, q[a] = Lanes4{0, 0, 0, 0};
+  for (std::size_t b0 = 0; b0 < whole; b0 += kChunk) {
+    const std::size_t n = std::min(kChunk, whole - b0);
+    double cosine[kChunk], sine[kChunk];
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::size_t w = b0 + i;
+      fast_sincos(kx[w] * x + ky[w] * y + kz[w] * z + phase[w], sine[i], cosine[i]);
+    }
+    for (std::size_t i = 0; i < n; i += 4) {
+      Lanes4 c, s;
+      load4(c, cosine + i), load4(s, sine + i);
+      for (std::size_t a = 0; a < axes; ++a) {
+        Lanes4 cd, sd;
+        load4(cd, cos_step + a * m + b0 + i), load4(sd, sin_step + a * m + b0 + i);
+        p[a] += c * cd - s * sd;
+        q[a] += c * cd + s * sd;
+      }
+    }
+  }
+  for (std::size_t a = 0; a < axes; ++a) plus[a] = combine4(p[a]), minus[a] = combine4(q[a]);
+  for (std::size_t w = whole; w < m; ++w) {
+    double s = 0.0, c = 0.0;
+    fast_sincos(kx[w] * x + ky[w] * y + kz[w] * z + phase[w], s, c);
+    for (std::size_t a = 0; a < axes; ++a) {
+      plus[a] += c * cos_step[a * m + w] - s * sin_step[a * m + w];
+      minus[a] += c * cos_step[a * m + w] + s * sin_step[a * m + w];
+    }
+  }
 }
 
 RFTAXIS_SIMD_CLONES
@@ -149,6 +189,45 @@ void CorrelatedShadowing::values_on_grid_db(std::span<const double> xs, std::spa
     }
     for (std::size_t i = 0; i < nx; ++i) row[i] *= amplitude_db_;
   }
+}
+
+CorrelatedShadowing::ProbeSteps CorrelatedShadowing::probe_steps(double h, int axes) const {
+  ProbeSteps s;
+  s.h = h;
+  s.axes = axes;
+  const std::size_t m = phase_.size();
+  s.cos_step.resize(static_cast<std::size_t>(axes) * m);
+  s.sin_step.resize(s.cos_step.size());
+  for (int i = 0; i < axes; ++i)
+    for (std::size_t c = 0; c < m; ++c) {
+      const double k = i == 0 ? kx_[c] : i == 1 ? ky_[c] : kz_[c];
+      s.cos_step[static_cast<std::size_t>(i) * m + c] = std::cos(k * h);
+      s.sin_step[static_cast<std::size_t>(i) * m + c] = std::sin(k * h);
+    }
+  return s;
+}
+
+void CorrelatedShadowing::probes_db(const Vec3& x, const ProbeSteps& steps, std::span<double> out) const {
+  const auto axes = static_cast<std::size_t>(steps.axes);
+  if (axes > 3 || out.size() < 2 * axes)
+    throw std::invalid_argument("CorrelatedShadowing::probes_db: 1 to 3 axes, out holding 2 per axis");
+  const std::size_t m = phase_.size();
+  if (m == 0) {
+    std::fill(out.begin(), out.begin() + static_cast<std::ptrdiff_t>(2 * axes), 0.0);
+    return;
+  }
+  if (!(k_max_ * (x.norm() + std::abs(steps.h)) + 2.0 * kPi <= kFastSincosMaxPhase)) {  // beyond the fast kernel
+    for (std::size_t i = 0; i < axes; ++i) {
+      Vec3 e = Vec3::Zero();
+      e[static_cast<Eigen::Index>(i)] = steps.h;
+      out[2 * i] = value_db_reference(x + e), out[2 * i + 1] = value_db_reference(x - e);
+    }
+    return;
+  }
+  std::array<double, 3> plus{}, minus{};
+  probe_sums(kx_.data(), ky_.data(), kz_.data(), phase_.data(), m, x.x(), x.y(), x.z(), steps.cos_step.data(),
+             steps.sin_step.data(), axes, plus.data(), minus.data());
+  for (std::size_t i = 0; i < axes; ++i) out[2 * i] = amplitude_db_ * plus[i], out[2 * i + 1] = amplitude_db_ * minus[i];
 }
 
 double CorrelatedShadowing::value_db_reference(const Vec3& x) const {

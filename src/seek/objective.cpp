@@ -1,6 +1,7 @@
 #include "rftaxis/seek/objective.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -66,25 +67,88 @@ Vec3 large_scale_optimum(const Objective& objective, const radio::Channel& chann
   return best;
 }
 
+namespace {
+
+// The large-scale value at x and at x +- h e_i (i < dims), for the ascent's central differences:
+// at x exactly large_scale_value; at the probes path loss, walls and antenna point by point and the
+// shadowing of all 2 dims of them from one sine and cosine per component (angle addition,
+// CorrelatedShadowing::probes_db: equal to the point values up to rounding).
+class ProbedValue {
+ public:
+  ProbedValue(const Objective& objective, const radio::Channel& channel, double h, int dims)
+      : objective_(objective), channel_(channel), h_(h), dims_(dims) {
+    if (const auto* s = std::get_if<SeekObjective>(&objective)) {
+      nodes_ = {s->node};
+    } else {
+      const auto& b = std::get<BridgeObjective>(objective);
+      nodes_ = {b.a, b.b};
+    }
+    for (const std::size_t n : nodes_) steps_.push_back(channel.shadowing(n).probe_steps(h, dims));
+  }
+
+  // out[0]: at x; out[1 + 2i]: at x + h e_i; out[2 + 2i]: at x - h e_i.
+  void at(const Vec3& x, std::array<double, 7>& out) const {
+    std::array<std::array<double, 7>, 2> node_dbm{};
+    for (std::size_t k = 0; k < nodes_.size(); ++k) mean_dbm_probed(k, x, node_dbm[k]);
+    for (int j = 0; j <= 2 * dims_; ++j) {
+      const auto i = static_cast<std::size_t>(j);
+      out[i] = nodes_.size() == 1 ? node_dbm[0][i] : combine(objective_, node_dbm[0][i], node_dbm[1][i]);
+    }
+  }
+
+ private:
+  Vec3 probe(const Vec3& x, int j) const {  // j = 0: x; 1 + 2i: x + h e_i; 2 + 2i: x - h e_i
+    Vec3 p = x;
+    if (j > 0) p[(j - 1) / 2] += (j % 2 == 1 ? h_ : -h_);
+    return p;
+  }
+  void mean_dbm_probed(std::size_t k, const Vec3& x, std::array<double, 7>& out) const {
+    const std::size_t node = nodes_[k];
+    const radio::Node& spec = channel_.node(node);
+    if (channel_.measured(node) != nullptr || !spec.antenna.isotropic()) {
+      for (int j = 0; j <= 2 * dims_; ++j) out[static_cast<std::size_t>(j)] = channel_.mean_dbm(node, probe(x, j));
+      return;
+    }
+    out[0] = channel_.mean_dbm(node, x);
+    std::array<double, 6> shadow{};
+    channel_.shadowing(node).probes_db(x, steps_[k], shadow);
+    for (int j = 1; j <= 2 * dims_; ++j) {
+      const Vec3 p = probe(x, j);
+      out[static_cast<std::size_t>(j)] = spec.tx_power_dbm - channel_.path_loss_db(node, p) -
+                                         channel_.wall_loss_db(node, p) + shadow[static_cast<std::size_t>(j - 1)];
+    }
+  }
+
+  const Objective& objective_;
+  const radio::Channel& channel_;
+  double h_;
+  int dims_;
+  std::vector<std::size_t> nodes_;
+  std::vector<radio::CorrelatedShadowing::ProbeSteps> steps_;
+};
+
+}  // namespace
+
 Ascent large_scale_ascent(const Objective& objective, const radio::Channel& channel, const Vec3& start,
                           const world::FloorPlan& floor, const Vec3& target, double stop_within_m, double step_m,
                           double max_path_m) {
   const int dims = floor.dimensions();
   const double ascend = sense(objective) == optim::Sense::kMaximize ? 1.0 : -1.0;
-  auto f = [&](const Vec3& x) { return ascend * large_scale_value(objective, channel, x); };
   const double h = 0.5 * step_m;
+  // The value at x and its central-difference probes, from one pass over the shadowing.
+  const ProbedValue probed(objective, channel, h, dims);
+  std::array<double, 7> f{};
   Vec3 x = start, best_x = start;
-  double best = f(x);
+  probed.at(x, f);
+  double best = ascend * f[0];
   int since_best = 0;
   double path = 0.0;
   while (path < max_path_m && since_best < 40) {
     if ((x - target).norm() <= stop_within_m) return {x, path, true};
     Vec3 g = Vec3::Zero();
-    for (int i = 0; i < dims; ++i) {
-      Vec3 e = Vec3::Zero();
-      e[i] = h;
-      g[i] = (f(x + e) - f(x - e)) / (2.0 * h);
-    }
+    for (int i = 0; i < dims; ++i)
+      g[i] = (ascend * f[static_cast<std::size_t>(1 + 2 * i)] - ascend * f[static_cast<std::size_t>(2 + 2 * i)]) /
+             (2.0 * h);
     if (!(g.norm() > 1e-9)) break;  // flat: no gradient to follow
     // The step, and where contact stops it, the rest slid along the obstacle's tangent plane.
     Vec3 step = step_m * g / g.norm();
@@ -99,7 +163,8 @@ Ascent large_scale_ascent(const Objective& objective, const radio::Channel& chan
     const double moved = (x - before).norm();
     path += moved;
     if (moved < 1e-9) break;  // pressed into a corner: stuck
-    const double v = f(x);
+    probed.at(x, f);
+    const double v = ascend * f[0];
     if (v > best) best = v, best_x = x, since_best = 0;
     else ++since_best;
   }

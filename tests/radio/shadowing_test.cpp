@@ -156,6 +156,39 @@ void expect_grid_equals_points(int dims, double z) {
 TEST(Shadowing, GridEvaluationEqualsPointsUpToRounding2D) { expect_grid_equals_points(2, 0.0); }
 TEST(Shadowing, GridEvaluationEqualsPointsUpToRounding3D) { expect_grid_equals_points(3, 2.5); }
 
+// The ascent's central-difference probes (angle addition with cos and sin of k h per component)
+// against value_db at x +- h e_i, to the same kind of rounding bound as the grid (the arguments
+// grouped differently, |k h| added, every sine and cosine within 2.3e-16).
+TEST(Shadowing, ProbesEqualPointsUpToRounding) {
+  for (const int dims : {2, 3}) {
+    Rng rng(43);
+    const auto s = CorrelatedShadowing::realize(ShadowingSpec{4.0, 5.0, 256}, dims, rng);
+    const double h = 0.025, eps = std::numeric_limits<double>::epsilon();
+    const auto steps = s.probe_steps(h, dims);
+    const auto m = static_cast<double>(s.phase().size());
+    for (const Vec3& x : {Vec3(1.0, 2.0, 0.0), Vec3(25.3, 14.9, dims == 3 ? 1.7 : 0.0), Vec3(-7.5, 0.3, 0.0)}) {
+      std::vector<double> out(2 * static_cast<std::size_t>(dims));
+      s.probes_db(x, steps, out);
+      for (int i = 0; i < dims; ++i)
+        for (const double sign : {1.0, -1.0}) {
+          Vec3 p = x;
+          p[i] += sign * h;
+          double bound = 2.0 * m * m * eps;
+          for (std::size_t c = 0; c < s.phase().size(); ++c) {
+            const double k[3] = {s.kx()[c], s.ky()[c], s.kz()[c]};
+            bound += 4.0 * eps *
+                         (std::abs(k[0] * p.x()) + std::abs(k[1] * p.y()) + std::abs(k[2] * p.z()) +
+                          std::abs(s.phase()[c]) + std::abs(k[i] * h)) +
+                     6.0 * 2.3e-16 + 3.0 * eps;
+          }
+          bound *= s.amplitude_db();
+          const double got = out[static_cast<std::size_t>(2 * i + (sign > 0 ? 0 : 1))];
+          EXPECT_NEAR(got, s.value_db(p), bound) << dims << "D, axis " << i << ", sign " << sign;
+        }
+    }
+  }
+}
+
 TEST(Shadowing, NoShadowingIsZero) {
   const CorrelatedShadowing none;
   EXPECT_EQ(none.value_db(Vec3(1, 2, 3)), 0.0);

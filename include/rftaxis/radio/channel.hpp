@@ -67,6 +67,8 @@ class Channel {
   double antenna_gain_db(std::size_t node, const Vec3& x) const;
   double wall_loss_db(std::size_t node, const Vec3& x) const;
   double shadowing_db(std::size_t node, const Vec3& x) const;
+  /// The node's shadowing realisation (its probes and grid forms; radio/shadowing.hpp).
+  const CorrelatedShadowing& shadowing(std::size_t node) const { return shadowing_[node]; }
   double fading_db(std::size_t node, const Vec3& x) const;
   /// Large-scale received power [dBm]: path loss, antenna, walls, shadowing; no small-scale fading. For a
   /// node with a measured field, that field's mean instead (radio/measured_field.hpp).

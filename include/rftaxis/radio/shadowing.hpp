@@ -53,6 +53,18 @@ class CorrelatedShadowing {
   /// for searches over a grid, not for the readings.
   void values_on_grid_db(std::span<const double> xs, std::span<const double> ys, double z,
                          std::span<double> out) const;
+  /// For central differences of step h along the first `axes` axes: cos and sin of k_{m,i} h for
+  /// every component m and axis i (at [i * M + m]).
+  struct ProbeSteps {
+    double h = 0.0;
+    int axes = 0;
+    std::vector<double> cos_step, sin_step;
+  };
+  ProbeSteps probe_steps(double h, int axes) const;
+  /// value_db at x +- h e_i for the steps' axes, into out[2 i] (+) and out[2 i + 1] (-), by
+  /// angle addition, cos(t +- d) = cos t cos d -+ sin t sin d: one sine and cosine per component
+  /// for all of them. Equal to value_db there up to rounding (a few ulp of the sum, as the grid).
+  void probes_db(const Vec3& x, const ProbeSteps& steps, std::span<double> out) const;
   double sigma_db() const { return sigma_db_; }
 
   // Read-only view of the realisation, for samplers that evaluate it another way.
