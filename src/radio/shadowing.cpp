@@ -51,6 +51,13 @@ template <bool Planar>
   return sum;
 }
 
+// row[i] += cos a_i cos b - sin a_i sin b: one component's term along a grid line (element-wise, the
+// same bits at any width).
+RFTAXIS_SIMD_CLONES
+void add_grid_term(const double* cos_a, const double* sin_a, double cos_b, double sin_b, double* row, std::size_t n) {
+  for (std::size_t i = 0; i < n; ++i) row[i] += cos_a[i] * cos_b - sin_a[i] * sin_b;
+}
+
 // The probes' sums: sum_m cos(t_m +- d_{m,i}) = sum_m cos t_m cos d -+ sin t_m sin d for each axis i,
 // the sines and cosines of t_m element-wise in chunks (vectorised), the sums in four lanes.
 RFTAXIS_SIMD_CLONES
@@ -183,9 +190,7 @@ void CorrelatedShadowing::values_on_grid_db(std::span<const double> xs, std::spa
     double* row = out.data() + j * nx;
     for (std::size_t c = 0; c < m; ++c) {
       const double cb = cos_b[c * ny + j], sb = sin_b[c * ny + j];
-      const double* ca = cos_a.data() + c * nx;
-      const double* sa = sin_a.data() + c * nx;
-      for (std::size_t i = 0; i < nx; ++i) row[i] += ca[i] * cb - sa[i] * sb;
+      add_grid_term(cos_a.data() + c * nx, sin_a.data() + c * nx, cb, sb, row, nx);
     }
     for (std::size_t i = 0; i < nx; ++i) row[i] *= amplitude_db_;
   }
