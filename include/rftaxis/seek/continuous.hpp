@@ -64,10 +64,10 @@ struct ContinuousOptions {
   bool fit_peak = false;
   /// The fitted law's candidate core radii s [m] (the robot's near-field assumption, PeakFitOptions).
   std::vector<double> peak_core_radii_m = PeakFitOptions{}.core_radii_m;
-  /// The window's fit every control step: false (the default) from scratch, three Huber passes
-  /// from least squares (SlidingPlaneFit::fit_into); true one pass from the last step's plane
-  /// (track_into), about 1.35x cheaper episodes but, on the office scenario, 1-3 points less
-  /// success (docs/performance.md).
+  /// The window's fit every control step: false (the default) from scratch, two or three Huber
+  /// passes from least squares (SlidingPlaneFit::fit_into, fit_tolerance_se); true one pass from
+  /// the last step's plane (track_into), cheaper episodes but, on the office scenario, 1-3 points
+  /// less success (docs/performance.md).
   bool tracked_fit = false;
   /// The window fit's IRLS stops once a pass moves the gradient by less than this many standard
   /// errors (PlaneFitOptions::step_tolerance_se; 0: always three passes). At 0.1 the gradient lies
