@@ -34,6 +34,11 @@ using simd::splat4;
 using simd::store4;
 using Counts4 = long __attribute__((vector_size(32)));  // a comparison gives -1 (true) or 0 per lane
 
+// The four lanes' counts added up.
+[[gnu::always_inline]] inline std::size_t lane_total(const Counts4& v) {
+  return static_cast<std::size_t>((v[0] + v[1]) + (v[2] + v[3]));
+}
+
 // The Huber weight deficit of the samples: with lack_j = max(0, 1 - k / |r_j|) (0 where
 // |r_j| <= k), the sums of lack, lack y, lack u_i, lack y u_i and lack u_i u_m (u = x - centroid),
 // in that order (u_i u_m at 2 + 2P + the index of (i, m <= i) in the lower triangle), in four lanes
@@ -136,8 +141,7 @@ void weight_deficit_3(const double* const* x, const double* y, double* abs_r, st
       less4 -= b < v;
       not_above4 -= b <= v;
     }
-    auto less = static_cast<std::size_t>((less4[0] + less4[1]) + (less4[2] + less4[3]));
-    auto not_above = static_cast<std::size_t>((not_above4[0] + not_above4[1]) + (not_above4[2] + not_above4[3]));
+    std::size_t less = lane_total(less4), not_above = lane_total(not_above4);
     for (std::size_t j = whole; j < m; ++j) less += a[j] < a[i] ? 1 : 0, not_above += a[j] <= a[i] ? 1 : 0;
     if (less <= k && k < not_above) return a[i];
   }
@@ -178,8 +182,7 @@ template <int P>
     inside[0] = r[0], inside[a0] = r[1], inside[a01] = r[2], inside[a012] = r[3];
     inside += a012 + (in[3] & 1);
   }
-  auto below = static_cast<std::size_t>((below4[0] + below4[1]) + (below4[2] + below4[3]));
-  auto not_above = static_cast<std::size_t>((not_above4[0] + not_above4[1]) + (not_above4[2] + not_above4[3]));
+  std::size_t below = lane_total(below4), not_above = lane_total(not_above4);
   for (std::size_t j = whole; j < n; ++j) {
     double r = y[j] - c;
     for (int i = 0; i < P; ++i) r -= g[i] * (x[i][j] - centroid[i]);

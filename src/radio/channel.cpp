@@ -88,10 +88,13 @@ double Channel::fading_db(std::size_t node, const Vec3& x) const { return fading
 
 double Channel::mean_dbm(std::size_t node, const Vec3& x) const {
   if (const MeasuredField* m = measured(node)) return m->mean_dbm(x);
-  const double level_dbm = nodes_[node].tx_power_dbm - path_loss_db(node, x) - wall_loss_db(node, x) +
-                           shadowing_db(node, x);
+  const double level = level_dbm(node, x, shadowing_db(node, x));
   // An isotropic antenna adds nothing: skip it, so that such a field is bit for bit the same as before.
-  return nodes_[node].antenna.isotropic() ? level_dbm : level_dbm + antenna_gain_db(node, x);
+  return nodes_[node].antenna.isotropic() ? level : level + antenna_gain_db(node, x);
+}
+
+double Channel::level_dbm(std::size_t node, const Vec3& x, double shadowing_db) const {
+  return nodes_[node].tx_power_dbm - path_loss_db(node, x) - wall_loss_db(node, x) + shadowing_db;
 }
 
 void Channel::mean_dbm_on_grid(std::size_t node, std::span<const double> xs, std::span<const double> ys, double z,
@@ -105,10 +108,23 @@ void Channel::mean_dbm_on_grid(std::size_t node, std::span<const double> xs, std
   }
   shadowing_[node].values_on_grid_db(xs, ys, z, out);
   for (std::size_t j = 0; j < ys.size(); ++j)
-    for (std::size_t i = 0; i < nx; ++i) {
-      const Vec3 x(xs[i], ys[j], z);
-      out[j * nx + i] = nodes_[node].tx_power_dbm - path_loss_db(node, x) - wall_loss_db(node, x) + out[j * nx + i];
-    }
+    for (std::size_t i = 0; i < nx; ++i) out[j * nx + i] = level_dbm(node, Vec3(xs[i], ys[j], z), out[j * nx + i]);
+}
+
+void Channel::mean_dbm_probes(std::size_t node, const Vec3& x, const CorrelatedShadowing::ProbeSteps& steps,
+                              std::span<double> out) const {
+  const auto probe = [&](std::size_t j) {  // j = 2 i: x + h e_i; 2 i + 1: x - h e_i
+    Vec3 p = x;
+    p[static_cast<Eigen::Index>(j / 2)] += j % 2 == 0 ? steps.h : -steps.h;
+    return p;
+  };
+  const auto count = 2 * static_cast<std::size_t>(steps.axes);
+  if (measured(node) != nullptr || !nodes_[node].antenna.isotropic()) {
+    for (std::size_t j = 0; j < count; ++j) out[j] = mean_dbm(node, probe(j));
+    return;
+  }
+  shadowing_[node].probes_db(x, steps, out);
+  for (std::size_t j = 0; j < count; ++j) out[j] = level_dbm(node, probe(j), out[j]);
 }
 
 double Channel::received_dbm(std::size_t node, const Vec3& x) const {

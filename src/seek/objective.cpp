@@ -70,13 +70,12 @@ Vec3 large_scale_optimum(const Objective& objective, const radio::Channel& chann
 namespace {
 
 // The large-scale value at x and at x +- h e_i (i < dims), for the ascent's central differences:
-// at x exactly large_scale_value; at the probes path loss, walls and antenna point by point and the
-// shadowing of all 2 dims of them from one sine and cosine per component (angle addition,
-// CorrelatedShadowing::probes_db: equal to the point values up to rounding).
+// at x exactly large_scale_value, at the probes Channel::mean_dbm_probes (the shadowing of all
+// 2 dims of them from one pass; equal to the point values up to rounding).
 class ProbedValue {
  public:
   ProbedValue(const Objective& objective, const radio::Channel& channel, double h, int dims)
-      : objective_(objective), channel_(channel), h_(h), dims_(dims) {
+      : objective_(objective), channel_(channel), dims_(dims) {
     if (const auto* s = std::get_if<SeekObjective>(&objective)) {
       nodes_ = {s->node};
     } else {
@@ -89,7 +88,10 @@ class ProbedValue {
   // out[0]: at x; out[1 + 2i]: at x + h e_i; out[2 + 2i]: at x - h e_i.
   void at(const Vec3& x, std::array<double, 7>& out) const {
     std::array<std::array<double, 7>, 2> node_dbm{};
-    for (std::size_t k = 0; k < nodes_.size(); ++k) mean_dbm_probed(k, x, node_dbm[k]);
+    for (std::size_t k = 0; k < nodes_.size(); ++k) {
+      node_dbm[k][0] = channel_.mean_dbm(nodes_[k], x);
+      channel_.mean_dbm_probes(nodes_[k], x, steps_[k], std::span<double>(node_dbm[k]).subspan(1));
+    }
     for (int j = 0; j <= 2 * dims_; ++j) {
       const auto i = static_cast<std::size_t>(j);
       out[i] = nodes_.size() == 1 ? node_dbm[0][i] : combine(objective_, node_dbm[0][i], node_dbm[1][i]);
@@ -97,31 +99,8 @@ class ProbedValue {
   }
 
  private:
-  Vec3 probe(const Vec3& x, int j) const {  // j = 0: x; 1 + 2i: x + h e_i; 2 + 2i: x - h e_i
-    Vec3 p = x;
-    if (j > 0) p[(j - 1) / 2] += (j % 2 == 1 ? h_ : -h_);
-    return p;
-  }
-  void mean_dbm_probed(std::size_t k, const Vec3& x, std::array<double, 7>& out) const {
-    const std::size_t node = nodes_[k];
-    const radio::Node& spec = channel_.node(node);
-    if (channel_.measured(node) != nullptr || !spec.antenna.isotropic()) {
-      for (int j = 0; j <= 2 * dims_; ++j) out[static_cast<std::size_t>(j)] = channel_.mean_dbm(node, probe(x, j));
-      return;
-    }
-    out[0] = channel_.mean_dbm(node, x);
-    std::array<double, 6> shadow{};
-    channel_.shadowing(node).probes_db(x, steps_[k], shadow);
-    for (int j = 1; j <= 2 * dims_; ++j) {
-      const Vec3 p = probe(x, j);
-      out[static_cast<std::size_t>(j)] = spec.tx_power_dbm - channel_.path_loss_db(node, p) -
-                                         channel_.wall_loss_db(node, p) + shadow[static_cast<std::size_t>(j - 1)];
-    }
-  }
-
   const Objective& objective_;
   const radio::Channel& channel_;
-  double h_;
   int dims_;
   std::vector<std::size_t> nodes_;
   std::vector<radio::CorrelatedShadowing::ProbeSteps> steps_;

@@ -78,6 +78,12 @@ class Channel {
   /// mean_dbm up to rounding; for the optimum's grid search, not for readings.
   void mean_dbm_on_grid(std::size_t node, std::span<const double> xs, std::span<const double> ys, double z,
                         std::span<double> out) const;
+  /// mean_dbm at x + h e_i and x - h e_i (out[2 i], out[2 i + 1]) for the steps' axes (h and the
+  /// axes from `steps`, made by shadowing(node).probe_steps): central differences with the
+  /// shadowing of all of them from one pass (CorrelatedShadowing::probes_db), the rest point by
+  /// point. Equal to mean_dbm there up to rounding; for the ascent metric, not for readings.
+  void mean_dbm_probes(std::size_t node, const Vec3& x, const CorrelatedShadowing::ProbeSteps& steps,
+                       std::span<double> out) const;
   /// The node's measured field, or null.
   const MeasuredField* measured(std::size_t node) const {
     return node < measured_.size() ? measured_[node].get() : nullptr;
@@ -86,6 +92,8 @@ class Channel {
   double received_dbm(std::size_t node, const Vec3& x) const;
 
  private:
+  // tx power - path loss - walls + shadowing_db (no antenna, no measured field): mean_dbm's sum.
+  double level_dbm(std::size_t node, const Vec3& x, double shadowing_db) const;
   std::vector<Node> nodes_;
   PathLoss path_loss_;
   WallMap walls_;
