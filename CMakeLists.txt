@@ -58,6 +58,7 @@ add_subdirectory(src/calibrate)
 add_subdirectory(src/plot)
 add_subdirectory(src/robot)
 add_subdirectory(src/optim)
+add_subdirectory(src/locate)
 add_subdirectory(src/seek)
 add_subdirectory(src/experiment)
 

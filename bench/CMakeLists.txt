@@ -27,3 +27,8 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/episode.cmake)
 add_executable(rftaxis_bench_planner world_planner_bench.cpp)
 target_link_libraries(rftaxis_bench_planner PRIVATE rftaxis::world benchmark::benchmark benchmark::benchmark_main)
 rftaxis_warnings(rftaxis_bench_planner)
+
+# The node belief (module locate): cost per bin and per posterior at the flat's size.
+add_executable(rftaxis_bench_locate locate_bench.cpp)
+target_link_libraries(rftaxis_bench_locate PRIVATE rftaxis::locate benchmark::benchmark benchmark::benchmark_main)
+rftaxis_warnings(rftaxis_bench_locate)

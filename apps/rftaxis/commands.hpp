@@ -16,5 +16,6 @@ void add_paper_command(CLI::App& app, int& exit_code);
 void add_bench_command(CLI::App& app, int& exit_code);
 void add_calibrate_command(CLI::App& app, int& exit_code);
 void add_sweep_command(CLI::App& app, int& exit_code);
+void add_locate_command(CLI::App& app, int& exit_code);
 
 }  // namespace rftaxis::cli

@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   rftaxis::cli::add_beacon_command(app, exit_code);
   rftaxis::cli::add_calibrate_command(app, exit_code);
   rftaxis::cli::add_sweep_command(app, exit_code);
+  rftaxis::cli::add_locate_command(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
