@@ -50,7 +50,7 @@ struct LocateCliOptions {
 // Option names of LocateOptions::validate as the command's flags.
 [[noreturn]] void rethrow_as_flag(const ConfigError& e) {
   static const std::map<std::string, std::string> flags = {
-      {"grid_m", "--grid"}, {"heights_m", "--heights"}, {"bin_m", "--bin"}, {"radius_m", "--radius"}};
+      {"grid_m", "--grid"}, {"heights_m", "--heights"}, {"bin_m", "--bin"}, {"radius_m", "--radius"}, {"weight", "--weight"}};
   const auto it = flags.find(e.key());
   if (e.file() == "<locate options>") throw ConfigError("<command line>", 0, it != flags.end() ? it->second : e.key(), e.reason());
   throw e;
@@ -106,6 +106,8 @@ nlohmann::json node_json(const experiment::NodeLocation& n, const locate::Locate
       {"height_m", {{"mean", n.height_mean_m}, {"sd", n.height_sd_m}, {"above_antenna_z_m", p.reference_z_m}, {"posterior", heights}}},
       {"credible", {{"r50_m", n.r50.radius_m}, {"r90_m", n.r90.radius_m}, {"area50_m2", n.r50.area_m2}, {"area90_m2", n.r90.area_m2}}},
       {"p_within_radius", n.p_within_radius},
+      {"evidence_weight", p.evidence_weight},
+      {"residual_lag1", p.residual_lag1},
       {"radius_m", options.radius_m},
       {"radio_at_map",
        {{"p0_dbm", n.radio.theta[0]}, {"exponent", n.radio.theta[1]}, {"wall_loss_db", n.radio.theta[2]},
@@ -349,6 +351,7 @@ int run_locate(LocateCliOptions o) {
                            {"grid_m", o.locate.grid_m},
                            {"heights_m", o.locate.heights_m},
                            {"bin_m", o.locate.bin_m},
+                           {"weight", o.locate.weight},
                            {"nodes", nodes}};
   if (!o.out.empty()) {
     std::filesystem::create_directories(o.out);
@@ -399,6 +402,9 @@ void add_locate_command(CLI::App& app, int& exit_code) {
   sub->add_option("--heights", o->heights, "Node height hypotheses above the receiver's antenna [m]: FROM:TO:STEP or a list h1,h2")
       ->capture_default_str();
   sub->add_option("--bin", o->locate.bin_m, "Path length per bin of readings [m] (0: every reading its own)")->capture_default_str();
+  sub->add_option("--weight", o->locate.weight,
+                  "Each bin's likelihood to this power in (0, 1] (0: from the residuals' lag-1 correlation along the drive)")
+      ->capture_default_str();
   sub->add_option("--radius", o->locate.radius_m, "Report P(node within this radius of the estimate) [m]")->capture_default_str();
   sub->add_option("--curve-step", o->curve_step_m, "Error and 90 % radius every this many metres of the drive (0: no curve)")
       ->check(CLI::Range(0.0, 1000.0))->capture_default_str();

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <sstream>
 
@@ -18,6 +19,8 @@ namespace {
 constexpr std::size_t kTileCells = 64;   // cells folded together (their statistics stay in L1/L2)
 constexpr std::size_t kQueueBins = 32;    // bins queued before add() folds them in
 constexpr double kTenOverLn10 = 4.34294481903251827651;
+constexpr std::size_t kMinBinsForWeight = 10;  // fewer: the residuals' lag-1 correlation is noise; w = 1
+constexpr double kMaxLag1 = 0.95;               // w >= 0.026: a bin is never worth nothing
 
 [[noreturn]] void fail(const std::string& key, const std::string& reason) {
   throw ConfigError("<locate options>", 0, key, reason);
@@ -143,6 +146,7 @@ void LocateOptions::validate() const {
     if (i > 0 && !(heights_m[i] > heights_m[i - 1])) fail("heights_m", "heights must increase");
   }
   if (!(std::isfinite(bin_m) && bin_m >= 0.0 && bin_m <= 100.0)) fail("bin_m", "must be in [0, 100] m");
+  if (!(std::isfinite(weight) && weight >= 0.0 && weight <= 1.0)) fail("weight", "must be in [0, 1] (0: from the residuals' correlation)");
   if (!(std::isfinite(reference_distance_m) && reference_distance_m > 0.0)) fail("reference_distance_m", "must be > 0 m");
   if (!(std::isfinite(min_distance_m) && min_distance_m > 0.0 && min_distance_m <= 10.0))
     fail("min_distance_m", "must be in (0, 10] m");
@@ -240,6 +244,7 @@ void Belief::flush() {
     n_ += 1.0, sy_ += b.rssi_dbm, syy_ += b.rssi_dbm * b.rssi_dbm;
     ++bins_, readings_ += b.readings;
   }
+  history_.insert(history_.end(), queue_.begin(), queue_.end());
   queue_.clear();
   queue_walls_.clear();
 }
@@ -270,7 +275,7 @@ void Belief::fold(std::size_t first, std::size_t last) {
   }
 }
 
-double Belief::log_evidence(std::size_t c, std::size_t h, Eigen::Vector4d* mean, Eigen::Matrix4d* precision,
+double Belief::log_evidence(std::size_t c, std::size_t h, double wt, Eigen::Vector4d* mean, Eigen::Matrix4d* precision,
                             double* a_n, double* b_n) const {
   const std::size_t k = h * grid_.size() + c;
   Eigen::Matrix4d s;
@@ -279,14 +284,15 @@ double Belief::log_evidence(std::size_t c, std::size_t h, Eigen::Vector4d* mean,
       sw_[c], suw_[k], sww_[c], swa_[c],           //
       sa_[c], sua_[k], swa_[c], saa_[c];
   const Eigen::Vector4d t(sy_, suy_[k], swy_[c], say_[c]);
-  const Eigen::Matrix4d lambda = prior_precision_ + s;
+  // The tempered likelihood: every statistic weighted by w (LocateOptions::weight).
+  const Eigen::Matrix4d lambda = prior_precision_ + wt * s;
   const Eigen::LLT<Eigen::Matrix4d> llt(lambda);
-  const Eigen::Vector4d rhs = prior_rhs_ + t;
+  const Eigen::Vector4d rhs = prior_rhs_ + wt * t;
   const Eigen::Vector4d z = llt.matrixL().solve(rhs);
-  const double an = prior_a_ + 0.5 * n_;
+  const double an = prior_a_ + 0.5 * wt * n_;
   // b_n = b0 + (y^T y + m0^T L0 m0 - m_n^T L_n m_n) / 2, and m_n^T L_n m_n = |L^-1 rhs|^2; never below b0's
   // share of rounding (the bracket is a sum of squares in exact arithmetic).
-  const double bn = prior_b_ + 0.5 * std::max(0.0, syy_ + prior_quad_ - z.squaredNorm());
+  const double bn = prior_b_ + 0.5 * std::max(0.0, wt * syy_ + prior_quad_ - z.squaredNorm());
   const Eigen::Matrix4d l = llt.matrixL();
   const double diag = l(0, 0) * l(1, 1) * l(2, 2) * l(3, 3);
   const double log_det = 2.0 * std::log(diag);  // log |Lambda_n|
@@ -297,21 +303,21 @@ double Belief::log_evidence(std::size_t c, std::size_t h, Eigen::Vector4d* mean,
   return -0.5 * log_det - an * std::log(bn);  // + the constant shared by every hypothesis (posterior())
 }
 
-Posterior Belief::posterior() {
-  flush();
-  const double an = prior_a_ + 0.5 * n_;
-  const double constant = -0.5 * n_ * std::log(2.0 * std::numbers::pi) + 0.5 * prior_log_det_ + prior_a_ * std::log(prior_b_) +
-                       std::lgamma(an) - std::lgamma(prior_a_);
+Posterior Belief::posterior_at(double weight) const {
+  const double an = prior_a_ + 0.5 * weight * n_;
+  const double constant = -0.5 * weight * n_ * std::log(2.0 * std::numbers::pi) + 0.5 * prior_log_det_ +
+                          prior_a_ * std::log(prior_b_) + std::lgamma(an) - std::lgamma(prior_a_);
   Posterior p;
   p.grid = grid_;
   p.heights_m = options_.heights_m;
   p.reference_z_m = reference_z_m_;
   p.bins = bins_, p.readings = readings_;
+  p.evidence_weight = weight;
   const std::size_t cells = grid_.size(), heights = options_.heights_m.size();
   p.log_evidence.resize(cells * heights);
   for (std::size_t h = 0; h < heights; ++h)
     for (std::size_t c = 0; c < cells; ++c)
-      p.log_evidence[h * cells + c] = constant + log_evidence(c, h, nullptr, nullptr, nullptr, nullptr);
+      p.log_evidence[h * cells + c] = constant + log_evidence(c, h, weight, nullptr, nullptr, nullptr, nullptr);
   const double top = *std::max_element(p.log_evidence.begin(), p.log_evidence.end());
   p.probability.resize(p.log_evidence.size());
   double total = 0.0;
@@ -327,12 +333,66 @@ Posterior Belief::posterior() {
   return p;
 }
 
+Posterior Belief::posterior(double weight) {
+  flush();
+  if (!(weight > 0.0 && weight <= 1.0)) throw Error("locate: the likelihood's weight must be in (0, 1], got " + std::to_string(weight));
+  last_weight_ = weight;
+  return posterior_at(weight);
+}
+
+double Belief::residual_lag1(std::size_t c, std::size_t h, double weight) const {
+  Eigen::Vector4d m;
+  log_evidence(c, h, weight, &m, nullptr, nullptr, nullptr);
+  const Vec2 centre(cell_x_[c], cell_y_[c]);
+  const double z = reference_z_m_ + options_.heights_m[h];
+  const double dmin = options_.min_distance_m, d0 = options_.reference_distance_m;
+  // Residuals of the bins in path order under the law's posterior mean at (c, h), in the basis x'.
+  std::vector<double> r;
+  r.reserve(history_.size());
+  for (const Bin& b : history_) {
+    const Vec2 offset = b.position.head<2>() - centre;
+    const double dh = std::max(offset.norm(), dmin);
+    const double d = std::max(std::hypot(offset.norm(), z - b.position.z()), dmin);
+    const double u = -10.0 * std::log10(d / d0), a = 10.0 * std::log10(dh / d0);
+    const double w = walls_.empty() ? 0.0 : -0.5 * walls_.half_walls_brute_force(b.position.head<2>(), centre);
+    r.push_back(b.rssi_dbm - (m[0] + m[1] * u + m[2] * w + m[3] * a));
+  }
+  double mean = 0.0;
+  for (double v : r) mean += v;
+  mean /= static_cast<double>(r.size());
+  double num = 0.0, den = 0.0;
+  for (std::size_t k = 0; k < r.size(); ++k) {
+    den += (r[k] - mean) * (r[k] - mean);
+    if (k > 0) num += (r[k] - mean) * (r[k - 1] - mean);
+  }
+  const double rho = den > 0.0 ? num / den : 0.0;
+  // The lag-1 estimate is biased low by about (1 + 4 rho) / N (Marriott & Pope 1954).
+  return rho + (1.0 + 4.0 * rho) / static_cast<double>(r.size());
+}
+
+Posterior Belief::posterior() {
+  flush();
+  if (options_.weight > 0.0) return posterior(options_.weight);
+  // w from the drive: two rounds of (MAP hypothesis -> its residuals' lag-1 correlation rho -> w -> posterior).
+  double weight = 1.0;
+  Posterior p = posterior(weight);
+  if (history_.size() < kMinBinsForWeight) return p;
+  for (int round = 0; round < 2; ++round) {
+    const auto k = static_cast<std::size_t>(std::max_element(p.probability.begin(), p.probability.end()) - p.probability.begin());
+    const double rho = std::clamp(residual_lag1(k % grid_.size(), k / grid_.size(), weight), 0.0, kMaxLag1);
+    weight = (1.0 - rho) / (1.0 + rho);
+    p = posterior(weight);
+    p.residual_lag1 = rho;
+  }
+  return p;
+}
+
 RadioEstimate Belief::radio_estimate(const world::CellIndex& cell, std::size_t height) {
   flush();
   Eigen::Vector4d m;
   Eigen::Matrix4d lambda;
   double an = 0.0, bn = 0.0;
-  log_evidence(grid_.linear(cell), height, &m, &lambda, &an, &bn);
+  log_evidence(grid_.linear(cell), height, last_weight_, &m, &lambda, &an, &bn);
   Eigen::Matrix4d t_inv = Eigen::Matrix4d::Identity();
   t_inv(1, 3) = -1.0;  // n = (n + q) - q
   RadioEstimate e;
@@ -401,3 +461,4 @@ double Posterior::probability_within(const Vec2& centre, double radius_m) const 
 }
 
 }  // namespace rftaxis::locate
+

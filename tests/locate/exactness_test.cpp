@@ -27,7 +27,7 @@ struct Obs {
 };
 
 // log of the brute-force evidence of the observations under the prior.
-double brute_force_log_evidence(const std::vector<Obs>& obs, const RadioPrior& prior) {
+double brute_force_log_evidence(const std::vector<Obs>& obs, const RadioPrior& prior, double weight) {
   const Eigen::Vector4d m0 = prior.mean();
   const double s0sq = prior.noise_sd_db * prior.noise_sd_db;
   const Eigen::Matrix4d v0 = prior.sd().cwiseAbs2().asDiagonal() * (1.0 / s0sq);
@@ -38,19 +38,21 @@ double brute_force_log_evidence(const std::vector<Obs>& obs, const RadioPrior& p
   // to the scale sigma), by ordinary normal equations in this basis.
   Eigen::Matrix4d lambda = v0_inv;
   Eigen::Vector4d rhs = v0_inv * m0;
-  for (const Obs& o : obs) lambda += o.x * o.x.transpose(), rhs += o.x * o.y;
+  for (const Obs& o : obs) lambda += weight * o.x * o.x.transpose(), rhs += weight * o.x * o.y;
   const Eigen::Vector4d mode = lambda.ldlt().solve(rhs);
   const Eigen::Matrix4d shape = Eigen::Matrix4d(lambda.inverse()).llt().matrixL();  // theta = mode + sigma shape z
   const double log_det_shape = std::log(shape.determinant());
   // Where log sigma^2 matters: around the residual scale at the mode.
   double rss = (mode - m0).dot(v0_inv * (mode - m0));
-  for (const Obs& o : obs) rss += (o.y - o.x.dot(mode)) * (o.y - o.x.dot(mode));
-  const double v_centre = std::log((2.0 * b0 + rss) / (2.0 * a0 + static_cast<double>(obs.size())));
-  const int n = static_cast<int>(obs.size());
+  for (const Obs& o : obs) rss += weight * (o.y - o.x.dot(mode)) * (o.y - o.x.dot(mode));
+  const double v_centre = std::log((2.0 * b0 + rss) / (2.0 * a0 + weight * static_cast<double>(obs.size())));
+  const double n = weight * static_cast<double>(obs.size());  // the tempered likelihood: each reading to the power w
 
   constexpr int kZ = 6;            // z in [-kZ h, kZ h] on each axis
   constexpr double kH = 1.0;
-  constexpr int kV = 100;          // log sigma^2 in v_centre +- 5 (about 12 posterior sd)
+  // log sigma^2 from v_centre - 5 to v_centre + 16: the left tail falls as exp(-b / sigma^2), the right one
+  // only as sigma^(-2 a_n) = exp(-a_n v) (a_n = 3 here: e^-48 at the end).
+  constexpr int kVLow = 100, kVHigh = 320;
   constexpr double kDv = 0.05;
   std::vector<double> zs;
   for (int i = -kZ; i <= kZ; ++i) zs.push_back(i * kH);
@@ -58,8 +60,8 @@ double brute_force_log_evidence(const std::vector<Obs>& obs, const RadioPrior& p
   double scale = 0.0;  // log of a common factor, to keep the sum in range
   bool first = true;
   std::vector<double> terms;
-  terms.reserve(2 * kV + 1);
-  for (int iv = -kV; iv <= kV; ++iv) {
+  terms.reserve(kVLow + kVHigh + 1);
+  for (int iv = -kVLow; iv <= kVHigh; ++iv) {
     const double v = v_centre + iv * kDv, var = std::exp(v), sigma = std::sqrt(var);
     // IG(sigma^2 | a0, b0) d sigma^2 = exp(v) dv
     const double log_ig = a0 * std::log(b0) - std::lgamma(a0) - (a0 + 1.0) * v - b0 / var + v;
@@ -67,7 +69,7 @@ double brute_force_log_evidence(const std::vector<Obs>& obs, const RadioPrior& p
     Eigen::Vector4d z;
     // Q at the mode (z = 0), taken out of the exponent so nothing underflows.
     double q_min = (mode - m0).dot(v0_inv * (mode - m0));
-    for (const Obs& o : obs) q_min += (o.y - o.x.dot(mode)) * (o.y - o.x.dot(mode));
+    for (const Obs& o : obs) q_min += weight * (o.y - o.x.dot(mode)) * (o.y - o.x.dot(mode));
     for (double z0 : zs)
       for (double z1 : zs)
         for (double z2 : zs)
@@ -75,7 +77,7 @@ double brute_force_log_evidence(const std::vector<Obs>& obs, const RadioPrior& p
             z << z0, z1, z2, z3;
             const Eigen::Vector4d theta = mode + sigma * (shape * z);
             double q = 0.0;
-            for (const Obs& o : obs) q += (o.y - o.x.dot(theta)) * (o.y - o.x.dot(theta));
+            for (const Obs& o : obs) q += weight * (o.y - o.x.dot(theta)) * (o.y - o.x.dot(theta));
             const Eigen::Vector4d dt = theta - m0;
             const double qp = dt.dot(v0_inv * dt);
             inner += std::exp(-0.5 * (q + qp - q_min) / var);
@@ -91,7 +93,9 @@ double brute_force_log_evidence(const std::vector<Obs>& obs, const RadioPrior& p
   return scale + std::log(total);
 }
 
-TEST(LocateExactness, EvidenceEqualsBruteForceIntegrationOverTheLawAndTheNoise) {
+// weight 1: the plain likelihood; below, the one tempered by w (LocateOptions::weight),
+// prod_i N(y_i | x_i theta, sigma^2)^w, integrated the same way.
+void check_exactness(double weight) {
   world::GridGeometry grid;
   grid.origin_m = Vec2(1.0, 1.0);
   grid.resolution_m = 0.5;
@@ -100,6 +104,7 @@ TEST(LocateExactness, EvidenceEqualsBruteForceIntegrationOverTheLawAndTheNoise) 
   LocateOptions options;
   options.heights_m = {0.0, 1.2};
   options.prior.noise_dof = 5.0;
+  options.weight = weight;
   const double reference_z = 0.3;
   Belief belief(grid, walls, reference_z, options);
   Rng rng(11);
@@ -112,6 +117,7 @@ TEST(LocateExactness, EvidenceEqualsBruteForceIntegrationOverTheLawAndTheNoise) 
     belief.add(b);
   }
   const Posterior post = belief.posterior();
+  EXPECT_EQ(post.evidence_weight, weight);
   std::vector<double> brute(post.log_evidence.size());
   radio::Wall wall;
   wall.from = walls[0].from, wall.to = walls[0].to;
@@ -130,7 +136,7 @@ TEST(LocateExactness, EvidenceEqualsBruteForceIntegrationOverTheLawAndTheNoise) 
           o.y = b.rssi_dbm;
           obs.push_back(o);
         }
-        brute[h * grid.size() + grid.linear({ix, iy})] = brute_force_log_evidence(obs, options.prior);
+        brute[h * grid.size() + grid.linear({ix, iy})] = brute_force_log_evidence(obs, options.prior, weight);
       }
   double top = -1e300;
   for (double v : brute) top = std::max(top, v);
@@ -142,8 +148,11 @@ TEST(LocateExactness, EvidenceEqualsBruteForceIntegrationOverTheLawAndTheNoise) 
   }
   // Not all hypotheses alike (the test would pass trivially if the evidence ignored the geometry).
   EXPECT_GT(*std::max_element(post.probability.begin(), post.probability.end()),
-            2.0 * *std::min_element(post.probability.begin(), post.probability.end()));
+            1.1 * *std::min_element(post.probability.begin(), post.probability.end()));
 }
+
+TEST(LocateExactness, EvidenceEqualsBruteForceIntegrationOverTheLawAndTheNoise) { check_exactness(1.0); }
+TEST(LocateExactness, TemperedEvidenceEqualsBruteForceIntegration) { check_exactness(0.25); }
 
 }  // namespace
 }  // namespace rftaxis::locate

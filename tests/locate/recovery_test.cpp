@@ -63,7 +63,8 @@ TEST(LocateRecovery, ErrorShrinksWithThePathAtTheFisherRate) {
   grid.width = 200, grid.height = 200;
   LocateOptions options;
   options.heights_m = {0.0};
-  options.bin_m = 0.0;  // independent readings: one observation each
+  options.bin_m = 0.0;  // independent readings: one observation each, at full weight
+  options.weight = 1.0;
   options.prior.p0_dbm = {-40.0, 40.0};
   options.prior.exponent = {2.5, 4.0};
   options.prior.noise_sd_db = kSigma;

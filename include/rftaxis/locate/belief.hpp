@@ -37,6 +37,14 @@ struct LocateOptions {
   /// One bin per this much path travelled [m]: the readings of a bin are averaged into one observation
   /// (shadowing is correlated over metres: consecutive readings are not independent evidence).
   double bin_m = 1.0;
+  /// w in (0, 1]: each bin's likelihood is raised to w (a tempered, or generalised, posterior: Grunwald
+  /// 2012; Bissiri, Holmes & Walker 2016). Bins along a path are not independent (shadowing is correlated
+  /// over metres) and the law is only a model of a building, so w = 1 is overconfident.
+  /// 0 (the default): from the drive. At the MAP hypothesis, the bins' residuals in path order have a lag-1
+  /// correlation rho (bias-corrected: Marriott & Pope 1954); an AR(1) residual makes N bins worth
+  /// N (1 - rho) / (1 + rho) independent ones (the effective sample size of a mean), so
+  /// w = (1 - rho) / (1 + rho). Two rounds (MAP -> rho -> w -> posterior). Fewer than 10 bins: w = 1.
+  double weight = 0.0;
   double reference_distance_m = 1.0;  ///< d0 [m]
   double min_distance_m = 0.1;        ///< d_min: 3-D and horizontal distances are clamped below at it [m]
   /// P(node within this radius of the estimate) is reported [m].
@@ -80,6 +88,8 @@ struct Posterior {
   std::vector<double> cell_probability;    ///< p(c | y), over the grid; sums to 1
   std::vector<double> height_probability;  ///< p(h | y)
   std::size_t bins = 0, readings = 0;
+  double evidence_weight = 1.0;  ///< w: what one bin counted for
+  double residual_lag1 = 0.0;    ///< rho behind w (0: w was given)
 
   Vec3 mean_m() const;  ///< posterior mean (x, y, z = reference_z + height)
   Vec3 map_m() const;   ///< the most probable (cell, height)
@@ -118,7 +128,9 @@ class Belief {
   void add(const Bin& bin);
   /// Folds the queued bins into the statistics.
   void flush();
-  /// The posterior (flushes first).
+  /// The posterior (flushes first) with the likelihood raised to `weight` in (0, 1].
+  Posterior posterior(double weight);
+  /// The posterior at options.weight (0: w from the residuals, see LocateOptions::weight).
   Posterior posterior();
   /// The radio law's posterior at one hypothesis (flushes first).
   RadioEstimate radio_estimate(const world::CellIndex& cell, std::size_t height);
@@ -130,10 +142,13 @@ class Belief {
 
  private:
   void fold(std::size_t first_cell, std::size_t last_cell);
-  // log p(y | c, h) less the terms every hypothesis shares (the posterior adds them).
-  double log_evidence(std::size_t cell, std::size_t height, Eigen::Vector4d* mean, Eigen::Matrix4d* precision,
-                      double* a_n, double* b_n) const;
-
+  // log p(y | c, h) under the likelihood tempered by `weight`, less the terms every hypothesis shares
+  // (posterior_at adds them); the law's posterior mean (basis x'), precision and a_n, b_n on request.
+  double log_evidence(std::size_t cell, std::size_t height, double weight, Eigen::Vector4d* mean,
+                      Eigen::Matrix4d* precision, double* a_n, double* b_n) const;
+  Posterior posterior_at(double weight) const;
+  // The bias-corrected lag-1 autocorrelation of the bins' residuals (path order) at hypothesis (cell, height).
+  double residual_lag1(std::size_t cell, std::size_t height, double weight) const;
   world::GridGeometry grid_;
   WallCounter walls_;
   double reference_z_m_ = 0.0;
@@ -148,6 +163,8 @@ class Belief {
   std::vector<double> sw_, sa_, sww_, swa_, saa_, swy_, say_;
   std::vector<double> su_, suu_, suw_, sua_, suy_;
   double n_ = 0.0, sy_ = 0.0, syy_ = 0.0;
+  double last_weight_ = 1.0;      // the weight of the last posterior
+  std::vector<Bin> history_;      // every bin folded in, in path order
   // Queued bins and their wall counts (half walls, one grid per bin).
   std::vector<Bin> queue_;
   std::vector<std::uint16_t> queue_walls_;
