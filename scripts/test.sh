@@ -1,16 +1,26 @@
 #!/usr/bin/env bash
 # One command for a fresh Debian machine: installs dependencies, builds and runs the whole test suite.
-# Usage: scripts/test.sh            Release build in ./build
-#        scripts/test.sh --sanitize ASan + UBSan build in ./build-asan
+# Usage: scripts/test.sh [--sanitize] [-DRFTAXIS_ROS=OFF] [-DRFTAXIS_MPI=OFF] [-DRFTAXIS_PYTHON=OFF] [CMAKE_ARGS...]
+#   (default)   Release build in ./build
+#   --sanitize  ASan + UBSan build in ./build-asan (without the Python suite: docs/python.md)
+# Every optional suite (ROS, MPI, Python) is built, or the configure step fails naming what is
+# missing: switch one off explicitly with -DRFTAXIS_<SUITE>=OFF (scripts/suites.sh). The last lines
+# say which suites were built.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
+source "$root/scripts/suites.sh"
+mapfile -t cmake_args < <(suite_cmake_args "$@")
 "$root/scripts/install-deps.sh"
-if [[ "${1:-}" == "--sanitize" ]]; then
+status=0
+if [[ " $* " == *" --sanitize "* ]]; then
+  build="$root/build-asan"
   export RFTAXIS_BUILD_TYPE=RelWithDebInfo
-  "$root/scripts/build.sh" "$root/build-asan" -DRFTAXIS_SANITIZE=ON
+  "$root/scripts/build.sh" "$build" -DRFTAXIS_SANITIZE=ON "${cmake_args[@]}"
   export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
-  ctest --test-dir "$root/build-asan" -j"$(nproc)" --output-on-failure
 else
-  "$root/scripts/build.sh" "$root/build"
-  ctest --test-dir "$root/build" -j"$(nproc)" --output-on-failure
+  build="$root/build"
+  "$root/scripts/build.sh" "$build" "${cmake_args[@]}"
 fi
+ctest --test-dir "$build" -j"$(nproc)" --output-on-failure || status=$?
+suite_summary "$build"
+exit "$status"

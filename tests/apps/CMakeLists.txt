@@ -12,7 +12,14 @@ set_tests_properties(cli.calibrate PROPERTIES TIMEOUT 300)
 add_test(NAME cli.sweep COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sweep_test.sh $<TARGET_FILE:rftaxis_cli>
                                  ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/sweep_out)
 set_tests_properties(cli.sweep PROPERTIES TIMEOUT 300)
+# Issue 26: scripts/test.sh builds every optional suite or fails, unless one is switched off explicitly.
+add_test(NAME scripts.suites COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/suites_test.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}
+                                      ${CMAKE_CURRENT_BINARY_DIR}/suites_out)
+set_tests_properties(scripts.suites PROPERTIES TIMEOUT 300)
 if(RFTAXIS_MPI)
+  if(NOT MPIEXEC_EXECUTABLE)
+    message(FATAL_ERROR "RFTAXIS_MPI tests need mpiexec (openmpi-bin): run scripts/install-deps.sh, or configure with -DRFTAXIS_MPI=OFF")
+  endif()
   add_test(NAME cli.sweep_mpi COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sweep_mpi_test.sh $<TARGET_FILE:rftaxis_sweep_mpi>
                                        $<TARGET_FILE:rftaxis_cli> ${MPIEXEC_EXECUTABLE} ${PROJECT_SOURCE_DIR}
                                        ${CMAKE_CURRENT_BINARY_DIR}/sweep_mpi_out)

@@ -3,6 +3,11 @@
 if(NOT TARGET rftaxis_python)
   return()
 endif()
+execute_process(COMMAND ${Python3_EXECUTABLE} -c "import pytest" RESULT_VARIABLE _pytest_rc OUTPUT_QUIET ERROR_QUIET)
+if(NOT _pytest_rc EQUAL 0)
+  message(FATAL_ERROR "The Python tests need pytest (python3-pytest) for ${Python3_EXECUTABLE}: run scripts/install-deps.sh, "
+                      "or configure with -DRFTAXIS_PYTHON=OFF")
+endif()
 file(GLOB _py_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.py)
 foreach(t IN LISTS _py_tests)
   get_filename_component(name ${t} NAME_WE)

@@ -7,7 +7,7 @@ find_program(RFTAXIS_ROSLAUNCH roslaunch PATHS /usr/bin NO_DEFAULT_PATH)
 find_program(RFTAXIS_ROSBAG rosbag PATHS /usr/bin NO_DEFAULT_PATH)
 if(NOT RFTAXIS_ROSMASTER OR NOT RFTAXIS_ROSLAUNCH OR NOT RFTAXIS_ROSBAG)
   message(FATAL_ERROR "RFTAXIS_ROS tests need rosmaster, roslaunch and rosbag (python3-rosmaster, python3-roslaunch, "
-                      "python3-rosbag): run scripts/install-deps.sh")
+                      "python3-rosbag): run scripts/install-deps.sh, or configure with -DRFTAXIS_ROS=OFF")
 endif()
 
 # Under the sanitizers, ROS's own libraries are not instrumented and keep their singletons to the
