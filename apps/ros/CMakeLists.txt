@@ -71,7 +71,7 @@ rftaxis_warnings(rftaxis_ros_bridge)
 
 # The C++17 side: everything that includes a ROS header.
 add_library(rftaxis_ros_adapter STATIC node/velocity_control.cpp node/odometry_track.cpp node/rssi_input.cpp
-                                       node/drives.cpp node/node_config.cpp node/bag_replay.cpp)
+                                       node/drives.cpp node/node_config.cpp node/node_params.cpp node/bag_replay.cpp)
 target_include_directories(rftaxis_ros_adapter PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/node)
 target_include_directories(rftaxis_ros_adapter SYSTEM PUBLIC ${RFTAXIS_ROS_MSGS_DIR} ${RFTAXIS_ROSBAG_DIR}
                            ${RFTAXIS_ROS_NESTED_INCLUDES})

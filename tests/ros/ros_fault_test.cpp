@@ -3,7 +3,8 @@
 //  - the RSSI stream stops: the robot holds (zero twist, it stands still) and resumes when it returns;
 //  - odometry stops (the same) or jumps (the jump is removed: the run goes on and its estimate,
 //    mapped through the jumped odometry, still lands on the node);
-//  - NaN/inf RSSI, unknown MACs, empty `data`, out-of-order stamps: each dropped and counted exactly,
+//  - NaN/inf RSSI, placeholder values (0, +127 dBm), unknown MACs, empty `data`, out-of-order stamps:
+//    each dropped and counted exactly,
 //    every good reading kept, the robot driving on, and never a move beyond the step guard.
 #include <gtest/gtest.h>
 
@@ -199,7 +200,8 @@ void expect_dropped_exactly(FaultGraph& g, const Tally& tally, const std::string
   EXPECT_EQ(w.status_number(counter), static_cast<double>(expected)) << w.status();
   EXPECT_EQ(w.status_number("readings"), static_cast<double>(tally.values)) << w.status();
   for (const char* other :
-       {"dropped_non_finite", "dropped_unknown_mac", "dropped_empty", "dropped_out_of_order", "dropped_bad_stamp"})
+       {"dropped_non_finite", "dropped_out_of_range", "dropped_unknown_mac", "dropped_empty", "dropped_out_of_order",
+        "dropped_bad_stamp"})
     if (other != counter) {
       EXPECT_EQ(w.status_number(other), 0.0) << other << ": " << w.status();
     }
@@ -236,6 +238,26 @@ TEST(RosFaults, NonFiniteRssiIsDroppedAndCounted) {
   FaultGraph g("non_finite", relay);
   if (!g.initialised()) GTEST_SKIP() << "one ROS test per process (run it through ctest)";
   expect_dropped_exactly(g, *tally, "dropped_non_finite", tally->injected_values);
+}
+
+// Issue 26: drivers publish 0 or +127 dBm when they have no reading; below -120 dBm nothing decodes.
+TEST(RosFaults, PlaceholderRssiOutsideTheRangeIsDroppedAndCounted) {
+  auto tally = std::make_shared<Tally>();
+  Watch::Relay relay = pass();
+  relay.rssi = [tally](wifi_sensor::RssiMulti& m, double, ros::Publisher&) {
+    if (!relayed(m)) return false;
+    count(*tally, m);
+    if (window(m) && !m.data.empty()) {
+      wifi_sensor::Rssi bad = m.data.front();
+      bad.rssi = {0.0F, 127.0F, -130.0F};
+      m.data.push_back(bad);
+      tally->injected_values += 3;
+    }
+    return true;
+  };
+  FaultGraph g("out_of_range", relay);
+  if (!g.initialised()) GTEST_SKIP() << "one ROS test per process (run it through ctest)";
+  expect_dropped_exactly(g, *tally, "dropped_out_of_range", tally->injected_values);
 }
 
 TEST(RosFaults, UnknownMacsAreDroppedAndCountedTheTargetsInAnyNotation) {

@@ -14,6 +14,7 @@ namespace rftaxis::ros_test {
 namespace {
 
 const std::string kNode = RFTAXIS_ROS_DEVEL "/lib/rftaxis_ros/rftaxis_ros";
+const std::string kFakeRobot = RFTAXIS_ROS_DEVEL "/lib/rftaxis_ros/rftaxis_fake_robot";
 const std::string kOffice = RFTAXIS_SOURCE_DIR "/examples/ros/office.yaml";
 
 std::string read(const std::string& file) {
@@ -29,8 +30,9 @@ struct NodeRun {
   std::string log;
 };
 
-// Runs rftaxis_ros with `params` ("_name:=value"); `interrupt_after_s` > 0 sends SIGINT then.
-NodeRun run_node(const std::string& name, const std::vector<std::string>& params, double interrupt_after_s = 0) {
+// Runs rftaxis_ros (or `binary`) with `params` ("_name:=value"); `interrupt_after_s` > 0 sends SIGINT then.
+NodeRun run_node(const std::string& name, const std::vector<std::string>& params, double interrupt_after_s = 0,
+                 const std::string& binary = kNode) {
   const std::string dir = RFTAXIS_ROS_TEST_DIR "/" + name;
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
@@ -46,7 +48,7 @@ NodeRun run_node(const std::string& name, const std::vector<std::string>& params
         ++all;
         if (t->linear.x == 0 && t->linear.y == 0 && t->angular.z == 0) ++zero;
       });
-  std::vector<std::string> argv{kNode};
+  std::vector<std::string> argv{binary};
   argv.insert(argv.end(), params.begin(), params.end());
   Child node(argv, dir + "/node.log");
   // The subscription must be connected before the node publishes its last zero twist.
@@ -78,6 +80,25 @@ TEST(RosNode, ABadParameterIsNamedAndTheNodeExitsWithAZeroTwist) {
   EXPECT_NE(r.log.find("~max_speed_mps: must be > 0, got -1"), std::string::npos) << r.log;
   EXPECT_GE(r.zero_twists, 1);
   EXPECT_EQ(r.zero_twists, r.twists);
+}
+
+// Issue 26: nh.param used the default for a parameter of the wrong type, without a word (roscpp makes
+// `_max_speed_mps:=fast` a string).
+TEST(RosNode, AParameterOfTheWrongTypeIsNamedAndTheNodeExitsWithAZeroTwist) {
+  const NodeRun r =
+      run_node("wrong_type", {"_scenario:=" + kOffice, "_target_macs:=02:00:00:00:00:00", "_max_speed_mps:=fast"});
+  if (r.status == -100) GTEST_SKIP() << "one ROS test per process (run it through ctest)";
+  EXPECT_EQ(r.status, 2) << r.log;
+  EXPECT_NE(r.log.find("~max_speed_mps: must be a number, got a string 'fast'"), std::string::npos) << r.log;
+  EXPECT_GE(r.zero_twists, 1);
+  EXPECT_EQ(r.zero_twists, r.twists);
+}
+
+TEST(RosNode, TheFakeRobotNamesAParameterOfTheWrongType) {
+  const NodeRun r = run_node("fake_wrong_type", {"_scenario:=" + kOffice, "_time_scale:=fast"}, 0, kFakeRobot);
+  if (r.status == -100) GTEST_SKIP() << "one ROS test per process (run it through ctest)";
+  EXPECT_EQ(r.status, 2) << r.log;
+  EXPECT_NE(r.log.find("~time_scale: must be a number, got a string 'fast'"), std::string::npos) << r.log;
 }
 
 TEST(RosNode, AnUnknownNodeInTargetMacsIsNamed) {

@@ -13,6 +13,7 @@
 
 #include "fake_world.hpp"
 #include "node_config.hpp"
+#include "node_params.hpp"
 #include "odometry_track.hpp"
 #include "rftaxis/core/error.hpp"
 #include "rssi_input.hpp"
@@ -144,6 +145,90 @@ TEST_F(ConverterTest, StampsFarAfterTheirReceiptAreDropped) {
   // ...and do not block the later, well-stamped ones.
   convert(message(1010.5, {entry("0a:1b:2c:3d:4e:5f", 1010.5, {-60.0F})}));
   EXPECT_EQ(out.size(), 1U);
+}
+
+TEST_F(ConverterTest, ValuesOutsideTheStatedRangeAreDroppedAndCounted) {
+  // Drivers publish 0 and +127 when they have no reading; -130 is below any receiver's floor.
+  convert(message(1011, {entry("0a:1b:2c:3d:4e:5f", 1011, {0.0F, 127.0F, -130.0F, -60.0F, -120.0F, -1.0F})}));
+  ASSERT_EQ(out.size(), 3U);
+  EXPECT_EQ(out[0].rssi_dbm, -60.0);
+  EXPECT_EQ(out[1].rssi_dbm, -120.0);  // the bounds are in the range
+  EXPECT_EQ(out[2].rssi_dbm, -1.0);
+  EXPECT_EQ(converter.counts().dropped_out_of_range, 3U);
+  EXPECT_EQ(converter.counts().dropped(), 3U);
+  // A stated range of its own.
+  RssiConverter wide({{"0a:1b:2c:3d:4e:5f", 0}}, clock, 1.0 / 30.0, 1.0, RssiRange{-200.0, 50.0});
+  std::vector<robot::RssiReading> got;
+  wide.convert(message(1012, {entry("0a:1b:2c:3d:4e:5f", 1012, {0.0F, 127.0F})}), ros::Time(1012.01), got);
+  EXPECT_EQ(got.size(), 1U);
+  EXPECT_EQ(wide.counts().dropped_out_of_range, 1U);
+}
+
+// ---- typed parameters (node_params.hpp) ----
+
+// The ConfigError of `f`, whose message must hold "~NAME: " + `reason`.
+template <typename F>
+void expect_param_error(F f, const std::string& name, const std::string& reason) {
+  try {
+    f();
+    ADD_FAILURE() << "no error for ~" << name << ": " << reason;
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.key(), "~" + name);
+    EXPECT_NE(std::string(e.what()).find("~" + name + ": " + reason), std::string::npos) << e.what();
+  }
+}
+
+TEST(Params, AWrongTypeIsAnErrorNamingTheParameterAndTheValue) {
+  using V = XmlRpc::XmlRpcValue;
+  const std::string node = "rftaxis_ros";
+  expect_param_error([&] { param_positive(V(std::string("0.3")), node, "max_speed_mps"); }, "max_speed_mps",
+                     "must be a number, got a string '0.3'");
+  expect_param_error([&] { param_number(V(true), node, "start_yaw"); }, "start_yaw", "must be a number, got a boolean true");
+  expect_param_error([&] { param_bool(V(std::string("true")), node, "holonomic"); }, "holonomic",
+                     "must be true or false, got a string 'true'");
+  expect_param_error([&] { param_bool(V(1), node, "reverse"); }, "reverse", "must be true or false, got the integer 1");
+  expect_param_error([&] { param_string(V(3), node, "drive"); }, "drive", "must be a string, got the integer 3");
+  expect_param_error([&] { param_int(V(1.5), node, "wait_for_subscribers", 0); }, "wait_for_subscribers",
+                     "must be an integer, got the number 1.5");
+  V list;
+  list[0] = 1;
+  expect_param_error([&] { param_number(list, node, "step_s"); }, "step_s", "must be a number, got a list");
+  // The right types are read as they are; an int is a number.
+  EXPECT_EQ(param_positive(V(0.3), node, "max_speed_mps"), 0.3);
+  EXPECT_EQ(param_positive(V(2), node, "max_speed_mps"), 2.0);
+  EXPECT_FALSE(param_bool(V(false), node, "holonomic"));
+  EXPECT_EQ(param_string(V(std::string("move_base")), node, "drive"), "move_base");
+  EXPECT_EQ(param_int(V(3), node, "wait_for_subscribers", 0), 3);
+}
+
+TEST(Params, OutOfRangeIsAnErrorNamingTheValue) {
+  using V = XmlRpc::XmlRpcValue;
+  const std::string node = "rftaxis_fake_robot";
+  expect_param_error([&] { param_positive(V(-1.0), node, "step_s"); }, "step_s", "must be > 0, got -1");
+  expect_param_error([&] { param_positive(V(0), node, "step_s"); }, "step_s", "must be > 0, got 0");
+  expect_param_error([&] { param_non_negative(V(-0.5), node, "lockstep_s"); }, "lockstep_s", "must be >= 0, got -0.5");
+  expect_param_error([&] { param_number(V(std::numeric_limits<double>::infinity()), node, "start_yaw"); }, "start_yaw",
+                     "must be finite");
+  expect_param_error([&] { param_int(V(-1), node, "wait_for_subscribers", 0); }, "wait_for_subscribers",
+                     "must be >= 0, got -1");
+  EXPECT_EQ(param_non_negative(V(0.0), node, "lockstep_s"), 0.0);
+}
+
+TEST(Params, TheSeedIsReadAs64Bits) {
+  using V = XmlRpc::XmlRpcValue;
+  const std::string node = "rftaxis_ros";
+  EXPECT_EQ(param_uint64(V(7), node, "seed"), 7U);
+  EXPECT_EQ(param_uint64(V(std::string("18446744073709551615")), node, "seed"), 18446744073709551615ULL);
+  EXPECT_EQ(param_uint64(V(std::string("4294967296")), node, "seed"), 4294967296ULL);
+  EXPECT_EQ(param_uint64(V(3000000000.0), node, "seed"), 3000000000ULL);  // roscpp's `_seed:=3000000000`
+  expect_param_error([&] { param_uint64(V(-1), node, "seed"); }, "seed", "must be >= 0, got -1");
+  expect_param_error([&] { param_uint64(V(std::string("-1")), node, "seed"); }, "seed", "must be an integer in [0, ");
+  expect_param_error([&] { param_uint64(V(std::string("18446744073709551616")), node, "seed"); }, "seed",
+                     "must be an integer in [0, 18446744073709551615]");
+  expect_param_error([&] { param_uint64(V(std::string("12x")), node, "seed"); }, "seed", "must be an integer in [0, ");
+  expect_param_error([&] { param_uint64(V(1.5), node, "seed"); }, "seed", "must be an integer in [0, 2^53]");
+  expect_param_error([&] { param_uint64(V(1e19), node, "seed"); }, "seed", "must be an integer in [0, 2^53]");
+  expect_param_error([&] { param_uint64(V(true), node, "seed"); }, "seed", "must be an integer >= 0");
 }
 
 // ---- ~target_macs ----

@@ -30,6 +30,7 @@
 #include <vector>
 
 #include "fake_world.hpp"
+#include "node_params.hpp"
 #include "rftaxis/core/error.hpp"
 #include "taxis_bridge.hpp"
 
@@ -42,7 +43,7 @@ using namespace rftaxis;
 
 struct FakeConfig {
   std::string scenario;
-  int seed = 0, episode = 0;
+  std::uint64_t seed = 0, episode = 0;  // 64 bits: ~seed may be a string of digits (node_params.hpp)
   double time_scale = 1.0, step_s = 0.02, max_turn_rate_radps = 2.0, cmd_timeout_s = 0.5;
   double start_time_s = 1000.0, start_yaw = 0.0, duration_s = 0.0;
   double lockstep_s = 0.0, lockstep_wait_s = 1.0;
@@ -59,35 +60,26 @@ struct FakeConfig {
 
 FakeConfig read_config(const ros::NodeHandle& nh, std::size_t nodes) {
   FakeConfig c;
-  if (!nh.getParam("scenario", c.scenario) || c.scenario.empty()) fail("~scenario", "required: a scenario YAML");
-  nh.param("seed", c.seed, 0);
-  nh.param("episode", c.episode, 0);
-  if (c.seed < 0) fail("~seed", "must be >= 0");
-  if (c.episode < 0) fail("~episode", "must be >= 0");
-  nh.param("time_scale", c.time_scale, 1.0);
-  nh.param("step_s", c.step_s, 0.02);
-  nh.param("max_turn_rate_radps", c.max_turn_rate_radps, 2.0);
-  nh.param("cmd_timeout_s", c.cmd_timeout_s, 0.5);
-  nh.param("start_time_s", c.start_time_s, 1000.0);
-  nh.param("start_yaw", c.start_yaw, 0.0);
-  nh.param("duration_s", c.duration_s, 0.0);
-  nh.param("lockstep_s", c.lockstep_s, 0.0);
-  nh.param("lockstep_wait_s", c.lockstep_wait_s, 1.0);
-  if (!(c.lockstep_s >= 0.0)) fail("~lockstep_s", "must be >= 0");
-  if (!(c.lockstep_wait_s > 0.0)) fail("~lockstep_wait_s", "must be > 0");
-  nh.param("holonomic", c.holonomic, false);
-  nh.param("wait_for_subscribers", c.wait_for_subscribers, 1);
-  nh.param<std::string>("my_mac", c.my_mac, c.my_mac);
-  nh.param<std::string>("odom_frame", c.odom_frame, c.odom_frame);
-  nh.param<std::string>("base_frame", c.base_frame, c.base_frame);
-  nh.param<std::string>("world_frame", c.world_frame, c.world_frame);
-  for (const auto& [key, v] : {std::pair<const char*, double>{"~time_scale", c.time_scale},
-                               {"~step_s", c.step_s},
-                               {"~max_turn_rate_radps", c.max_turn_rate_radps},
-                               {"~cmd_timeout_s", c.cmd_timeout_s},
-                               {"~start_time_s", c.start_time_s}})
-    if (!(v > 0.0 && std::isfinite(v))) fail(key, "must be > 0, got " + std::to_string(v));
-  if (!(c.duration_s >= 0.0)) fail("~duration_s", "must be >= 0");
+  const ros_adapter::ParamReader p(nh, "rftaxis_fake_robot");
+  c.scenario = p.text("scenario", "");
+  if (c.scenario.empty()) fail("~scenario", "required: a scenario YAML");
+  c.seed = p.uint64("seed", 0);
+  c.episode = p.uint64("episode", 0);
+  c.time_scale = p.positive("time_scale", 1.0);
+  c.step_s = p.positive("step_s", 0.02);
+  c.max_turn_rate_radps = p.positive("max_turn_rate_radps", 2.0);
+  c.cmd_timeout_s = p.positive("cmd_timeout_s", 0.5);
+  c.start_time_s = p.positive("start_time_s", 1000.0);
+  c.start_yaw = p.number("start_yaw", 0.0);
+  c.duration_s = p.non_negative("duration_s", 0.0);
+  c.lockstep_s = p.non_negative("lockstep_s", 0.0);
+  c.lockstep_wait_s = p.positive("lockstep_wait_s", 1.0);
+  c.holonomic = p.flag("holonomic", false);
+  c.wait_for_subscribers = p.integer("wait_for_subscribers", 1, 0);
+  c.my_mac = p.text("my_mac", c.my_mac);
+  c.odom_frame = p.text("odom_frame", c.odom_frame);
+  c.base_frame = p.text("base_frame", c.base_frame);
+  c.world_frame = p.text("world_frame", c.world_frame);
   XmlRpc::XmlRpcValue macs;
   if (nh.getParam("node_macs", macs)) {
     if (macs.getType() != XmlRpc::XmlRpcValue::TypeArray)
@@ -148,17 +140,13 @@ void wait_for_commands(Command& command, double t, const FakeConfig& c, long& wa
 }
 
 int run(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
-  std::string scenario;
-  int seed = 0, episode = 0;
-  pnh.param<std::string>("scenario", scenario, "");
-  pnh.param("seed", seed, 0);
-  pnh.param("episode", episode, 0);
   std::unique_ptr<ros_bridge::FakeWorld> world;
   FakeConfig c;
   try {
+    const ros_adapter::ParamReader p(pnh, "rftaxis_fake_robot");
+    const std::string scenario = p.text("scenario", "");
     if (scenario.empty()) fail("~scenario", "required: a scenario YAML");
-    world = std::make_unique<ros_bridge::FakeWorld>(scenario, static_cast<std::uint64_t>(std::max(0, seed)),
-                                                    static_cast<std::uint64_t>(std::max(0, episode)));
+    world = std::make_unique<ros_bridge::FakeWorld>(scenario, p.uint64("seed", 0), p.uint64("episode", 0));
     c = read_config(pnh, world->info().node_names.size());
   } catch (const Error& e) {
     ROS_FATAL("%s", e.what());
@@ -198,7 +186,7 @@ int run(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
     optimum_pub.publish(p);
     std::ostringstream o;
     o.precision(17);
-    o << "scenario=" << scenario << " seed=" << info.seed << " episode=" << info.episode
+    o << "scenario=" << c.scenario << " seed=" << info.seed << " episode=" << info.episode
       << " start_x=" << info.start.x() << " start_y=" << info.start.y() << " start_yaw=" << c.start_yaw
       << " optimum_x=" << info.optimum.x() << " optimum_y=" << info.optimum.y()
       << " success_radius_m=" << info.success_radius_m << " speed_mps=" << info.speed_mps

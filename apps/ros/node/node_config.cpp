@@ -5,6 +5,7 @@
 #include <sstream>
 #include <vector>
 
+#include "node_params.hpp"
 #include "rftaxis/core/error.hpp"
 
 namespace rftaxis::ros_adapter {
@@ -19,13 +20,6 @@ std::string number(double v) {
   std::ostringstream s;
   s << v;
   return s.str();
-}
-
-double positive(const ros::NodeHandle& nh, const std::string& name, double fallback) {
-  double v = fallback;
-  nh.param(name, v, fallback);
-  if (!(v > 0.0 && std::isfinite(v))) fail("~" + name, "must be > 0, got " + number(v));
-  return v;
 }
 
 std::string as_string(const XmlRpc::XmlRpcValue& v, const std::string& key) {
@@ -92,7 +86,9 @@ std::map<std::string, std::uint32_t> parse_target_macs(const XmlRpc::XmlRpcValue
 
 NodeConfig read_node_config(const ros::NodeHandle& nh, std::unique_ptr<ros_bridge::TaxisLoop>& loop) {
   NodeConfig c;
-  if (!nh.getParam("scenario", c.scenario) || c.scenario.empty())
+  const ParamReader p(nh, "rftaxis_ros");
+  c.scenario = p.text("scenario", "");
+  if (c.scenario.empty())
     fail("~scenario", "required: a scenario YAML with the taxis, objective and robot sections");
   XmlRpc::XmlRpcValue macs;
   nh.getParam("target_macs", macs);
@@ -104,44 +100,46 @@ NodeConfig read_node_config(const ros::NodeHandle& nh, std::unique_ptr<ros_bridg
   const ros_bridge::TaxisSettings& s = loop->settings();
   c.macs = parse_target_macs(macs, s);
 
-  nh.param<std::string>("drive", c.drive, "cmd_vel");
+  c.drive = p.text("drive", "cmd_vel");
   if (c.drive != "cmd_vel" && c.drive != "move_base")
     fail("~drive", "must be cmd_vel or move_base, got '" + c.drive + "'");
   if (c.drive == "move_base" && !s.goto_style && s.algorithm != "chemotaxis")
     fail("~drive",
          "move_base takes goals; taxis.algorithm " + s.algorithm + " steers continuously in short moves: use cmd_vel");
-  nh.param<std::string>("interface", c.interface, "");
+  c.interface = p.text("interface", "");
 
   DriveSettings& d = c.drive_settings;
   ControlLimits& l = d.control;
-  l.max_speed_mps = positive(nh, "max_speed_mps", s.speed_mps);
-  l.max_turn_rate_radps = positive(nh, "max_turn_rate_radps", 1.5);
-  l.goal_tolerance_m = positive(nh, "goal_tolerance_m", 0.03);
-  l.heading_gain = positive(nh, "heading_gain", 3.0);
-  l.cross_gain = positive(nh, "cross_gain", 2.0);
-  l.align_rad = positive(nh, "align_rad", 0.5);
-  nh.param("holonomic", l.holonomic, false);
-  nh.param("reverse", l.reverse, true);
-  l.stall_distance_m = positive(nh, "stall_distance_m", 0.05);
+  l.max_speed_mps = p.positive("max_speed_mps", s.speed_mps);
+  l.max_turn_rate_radps = p.positive("max_turn_rate_radps", 1.5);
+  l.goal_tolerance_m = p.positive("goal_tolerance_m", 0.03);
+  l.heading_gain = p.positive("heading_gain", 3.0);
+  l.cross_gain = p.positive("cross_gain", 2.0);
+  l.align_rad = p.positive("align_rad", 0.5);
+  l.holonomic = p.flag("holonomic", false);
+  l.reverse = p.flag("reverse", true);
+  l.stall_distance_m = p.positive("stall_distance_m", 0.05);
   // A stall: less than stall_distance_m in the time the base takes to drive four times that.
-  l.stall_time_s = positive(nh, "stall_time_s", std::max(0.3, 4.0 * l.stall_distance_m / l.max_speed_mps));
+  l.stall_time_s = p.positive("stall_time_s", std::max(0.3, 4.0 * l.stall_distance_m / l.max_speed_mps));
   l.validate();
-  d.control_period_s = 1.0 / positive(nh, "control_rate_hz", 20.0);
-  d.max_move_m = positive(nh, "max_move_m", s.longest_move_m);
-  d.odom_timeout_s = positive(nh, "odom_timeout_s", 0.5);
-  d.rssi_timeout_s = positive(nh, "rssi_timeout_s", std::max(1.0, 20.0 / s.packet_rate_hz));
-  d.move_base_timeout_s = positive(nh, "move_base_timeout_s", 60.0);
-  nh.param<std::string>("move_base_action", d.move_base_action, "move_base");
-  c.odom_jump_m = positive(nh, "odom_jump_m", 0.5);
-  c.odom_jump_rad = positive(nh, "odom_jump_rad", 0.5);
-  c.rssi_grace_s = positive(nh, "rssi_grace_s", 1.5 / s.packet_rate_hz);
-  c.status_rate_hz = positive(nh, "status_rate_hz", 1.0);
-  int seed = static_cast<int>(s.seed);
-  nh.param("seed", seed, seed);
-  if (seed < 0) fail("~seed", "must be >= 0, got " + std::to_string(seed));
-  c.seed = static_cast<std::uint64_t>(seed);
-  nh.param<std::string>("readings_log", c.readings_log, "");
-  nh.param("exit_when_done", c.exit_when_done, false);
+  d.control_period_s = 1.0 / p.positive("control_rate_hz", 20.0);
+  d.max_move_m = p.positive("max_move_m", s.longest_move_m);
+  d.odom_timeout_s = p.positive("odom_timeout_s", 0.5);
+  d.rssi_timeout_s = p.positive("rssi_timeout_s", std::max(1.0, 20.0 / s.packet_rate_hz));
+  d.move_base_timeout_s = p.positive("move_base_timeout_s", 60.0);
+  d.move_base_action = p.text("move_base_action", "move_base");
+  c.odom_jump_m = p.positive("odom_jump_m", 0.5);
+  c.odom_jump_rad = p.positive("odom_jump_rad", 0.5);
+  c.rssi_grace_s = p.positive("rssi_grace_s", 1.5 / s.packet_rate_hz);
+  c.status_rate_hz = p.positive("status_rate_hz", 1.0);
+  c.seed = p.uint64("seed", s.seed);
+  c.rssi_range.min_dbm = p.number("rssi_min_dbm", c.rssi_range.min_dbm);
+  c.rssi_range.max_dbm = p.number("rssi_max_dbm", c.rssi_range.max_dbm);
+  if (!(c.rssi_range.min_dbm < c.rssi_range.max_dbm))
+    fail("~rssi_max_dbm", "must be > ~rssi_min_dbm (" + number(c.rssi_range.min_dbm) + "), got " +
+                              number(c.rssi_range.max_dbm));
+  c.readings_log = p.text("readings_log", "");
+  c.exit_when_done = p.flag("exit_when_done", false);
   if (l.max_speed_mps < s.speed_mps) loop->set_speed_mps(l.max_speed_mps);
   return c;
 }

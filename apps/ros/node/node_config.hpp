@@ -1,6 +1,7 @@
 #pragma once
 // rftaxis_ros's parameters, read once at start into a struct and validated like a scenario: a bad
-// value is a ConfigError naming the parameter and the value (docs/ros.md has the table).
+// value, or one of the wrong type, is a ConfigError naming the parameter and the value (node_params.hpp;
+// docs/ros.md has the table).
 #include <ros/node_handle.h>
 
 #include <cstdint>
@@ -8,6 +9,7 @@
 #include <string>
 
 #include "drives.hpp"
+#include "rssi_input.hpp"
 #include "taxis_bridge.hpp"
 
 namespace rftaxis::ros_adapter {
@@ -21,7 +23,8 @@ struct NodeConfig {
   double odom_jump_m = 0.5, odom_jump_rad = 0.5;
   double rssi_grace_s = 0.05;
   double status_rate_hz = 1.0;
-  std::uint64_t seed = 1;       ///< ~seed (default: the scenario's)
+  std::uint64_t seed = 1;       ///< ~seed (default: the scenario's; 64 bits, a string of digits above 2^31)
+  RssiRange rssi_range;         ///< ~rssi_min_dbm, ~rssi_max_dbm: readings outside are dropped, counted
   std::string readings_log;     ///< ~readings_log ("" = none)
   bool exit_when_done = false;  ///< ~exit_when_done
 };

@@ -111,7 +111,7 @@ class Node {
     odom_sub_ = nh_.subscribe("odom", 50, &OdometryInput::on_message, odom_.get(), ros::TransportHints().tcpNoDelay());
     try {
       if (config_.interface.empty()) {
-        RssiConverter converter(config_.macs, *clock_, 1.0 / s.packet_rate_hz);
+        RssiConverter converter(config_.macs, *clock_, 1.0 / s.packet_rate_hz, 1.0, config_.rssi_range);
         rssi_ = std::make_unique<RosRssiSource>(std::move(converter), *clock_, config_.rssi_grace_s, g_stop,
                                                 config_.readings_log);
         rssi_sub_ =
@@ -259,7 +259,8 @@ class Node {
     if (rssi_) {
       const RssiCounts c = rssi_->counts();
       o << " rssi_messages=" << c.messages << " readings=" << c.accepted
-        << " dropped_non_finite=" << c.dropped_non_finite << " dropped_unknown_mac=" << c.dropped_unknown_mac
+        << " dropped_non_finite=" << c.dropped_non_finite << " dropped_out_of_range=" << c.dropped_out_of_range
+        << " dropped_unknown_mac=" << c.dropped_unknown_mac
         << " dropped_empty=" << c.dropped_empty << " dropped_out_of_order=" << c.dropped_out_of_order
         << " dropped_bad_stamp=" << c.dropped_bad_stamp;
     }

@@ -12,11 +12,12 @@
 namespace rftaxis::ros_adapter {
 
 RssiConverter::RssiConverter(std::map<std::string, std::uint32_t> mac_to_node, const RobotClock& clock,
-                             double packet_period_s, double future_tolerance_s)
+                             double packet_period_s, double future_tolerance_s, RssiRange range)
     : mac_to_node_(std::move(mac_to_node)),
       clock_(clock),
       period_s_(packet_period_s),
-      future_tolerance_s_(future_tolerance_s) {}
+      future_tolerance_s_(future_tolerance_s),
+      range_(range) {}
 
 std::optional<std::uint32_t> RssiConverter::node_of(const std::string& mac) {
   const auto seen = seen_.find(mac);
@@ -67,6 +68,10 @@ void RssiConverter::convert(const wifi_sensor::RssiMulti& msg, const ros::Time& 
         ++counts_.dropped_non_finite;
         continue;
       }
+      if (!range_.contains(value)) {
+        ++counts_.dropped_out_of_range;
+        continue;
+      }
       const double t = last_s - static_cast<double>(k - 1 - j) * period_s_;
       if (!std::isfinite(t) || t > received_s + future_tolerance_s_) {
         ++counts_.dropped_bad_stamp;
@@ -115,6 +120,9 @@ void RosRssiSource::on_message(const wifi_sensor::RssiMulti& msg) {
   if (after.dropped_non_finite > before.dropped_non_finite)
     ROS_WARN_THROTTLE(5.0, "rssi: dropped non-finite values (%lu so far)",
                       static_cast<unsigned long>(after.dropped_non_finite));
+  if (after.dropped_out_of_range > before.dropped_out_of_range)
+    ROS_WARN_THROTTLE(5.0, "rssi: dropped values outside ~rssi_min_dbm..~rssi_max_dbm (%lu so far)",
+                      static_cast<unsigned long>(after.dropped_out_of_range));
   if (after.dropped_empty > before.dropped_empty)
     ROS_WARN_THROTTLE(5.0, "rssi: dropped empty messages or entries (%lu so far)",
                       static_cast<unsigned long>(after.dropped_empty));

@@ -6,8 +6,9 @@
 // is the time of its last value (the message's stamp when the entry's is zero, the receipt time
 // when both are); k values are taken to have arrived one packet period apart, the last at the
 // stamp. Dropped, counted and logged: non-finite values; entries of other or malformed MACs;
-// messages with an empty `data` and entries with an empty `rssi`; readings stamped before the last
-// accepted reading (out of order) or more than future_tolerance_s after their receipt (bad stamp).
+// messages with an empty `data` and entries with an empty `rssi`; values outside the stated range
+// (RssiRange: drivers publish 0 or +127 dBm when they have no value); readings stamped before the
+// last accepted reading (out of order) or more than future_tolerance_s after their receipt (bad stamp).
 // Within one message, readings are taken in time order.
 //
 // Delivery (RosRssiSource::poll(until_s)): every accepted reading stamped <= until_s, in order.
@@ -33,16 +34,27 @@
 
 namespace rftaxis::ros_adapter {
 
+/// The RSSI values accepted, dBm (~rssi_min_dbm, ~rssi_max_dbm); a value outside is dropped and
+/// counted, as the survey reader refuses one outside [-200, 50] dBm. The defaults: a receiver beside
+/// its node reads about -20 dBm and none decodes below about -100 dBm, while 0 and +127 are the
+/// placeholders drivers publish when they have no reading (radiotap's "no value").
+struct RssiRange {
+  double min_dbm = -120.0;
+  double max_dbm = -1.0;
+  bool contains(double v) const { return v >= min_dbm && v <= max_dbm; }
+};
+
 struct RssiCounts {
   std::uint64_t messages = 0;              ///< RssiMulti messages received
   std::uint64_t accepted = 0;              ///< readings accepted
   std::uint64_t dropped_non_finite = 0;    ///< NaN / inf values
+  std::uint64_t dropped_out_of_range = 0;  ///< values outside the RssiRange (placeholders: 0, +127)
   std::uint64_t dropped_unknown_mac = 0;   ///< values of entries whose MAC is not a target (or malformed)
   std::uint64_t dropped_empty = 0;         ///< messages with no data + entries with no values
   std::uint64_t dropped_out_of_order = 0;  ///< values stamped before the last accepted reading
   std::uint64_t dropped_bad_stamp = 0;     ///< values stamped too far after their receipt
   std::uint64_t dropped() const {
-    return dropped_non_finite + dropped_unknown_mac + dropped_empty + dropped_out_of_order + dropped_bad_stamp;
+    return dropped_non_finite + dropped_out_of_range + dropped_unknown_mac + dropped_empty + dropped_out_of_order + dropped_bad_stamp;
   }
 };
 
@@ -50,7 +62,7 @@ class RssiConverter {
  public:
   /// mac_to_node: canonical MAC ("aa:bb:cc:dd:ee:ff") -> node index.
   RssiConverter(std::map<std::string, std::uint32_t> mac_to_node, const RobotClock& clock, double packet_period_s,
-                double future_tolerance_s = 1.0);
+                double future_tolerance_s = 1.0, RssiRange range = {});
   /// Appends the readings of `msg` received at `received`; counts what it drops.
   void convert(const wifi_sensor::RssiMulti& msg, const ros::Time& received, std::vector<robot::RssiReading>& out);
   const RssiCounts& counts() const { return counts_; }
@@ -65,6 +77,7 @@ class RssiConverter {
   std::vector<std::string> new_unknown_;
   const RobotClock& clock_;
   double period_s_, future_tolerance_s_;
+  RssiRange range_;
   double last_time_s_ = -std::numeric_limits<double>::infinity();
   RssiCounts counts_;
   std::vector<robot::RssiReading> batch_;
