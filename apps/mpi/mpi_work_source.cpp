@@ -33,10 +33,14 @@ void RemoteWorkSource::complete(std::uint64_t unit, const experiment::EpisodeRes
   MPI_Send(line.data(), static_cast<int>(line.size()), MPI_CHAR, 0, kResult, MPI_COMM_WORLD);
 }
 
-void serve(experiment::SweepWorkSource& source, int remote_threads) {
+void serve(experiment::SweepWorkSource& source, int remote_threads, std::vector<std::uint64_t>& units_by_rank,
+           const std::function<void()>& each_rank_answered) {
   int stopped = 0;
   long long outstanding = 0;  // units handed out whose results have not come back
   std::vector<char> buffer;
+  std::vector<bool> answered(units_by_rank.size(), false);
+  std::size_t waiting = units_by_rank.size() - 1;  // ranks not answered yet (rank 0 is this one)
+  if (waiting == 0) each_rank_answered();
   // A worker asks ahead, so "nothing left" can reach it before its last result reaches us.
   while (stopped < remote_threads || outstanding > 0) {
     int flag = 0;
@@ -57,6 +61,11 @@ void serve(experiment::SweepWorkSource& source, int remote_threads) {
       else
         ++stopped;
       MPI_Send(&unit, 1, MPI_LONG_LONG, status.MPI_SOURCE, kAssign, MPI_COMM_WORLD);
+      const auto from = static_cast<std::size_t>(status.MPI_SOURCE);
+      if (waiting > 0 && !answered[from]) {
+        answered[from] = true;
+        if (--waiting == 0) each_rank_answered();
+      }
     } else if (status.MPI_TAG == kResult) {
       int count = 0;
       MPI_Get_count(&status, MPI_CHAR, &count);
@@ -65,6 +74,7 @@ void serve(experiment::SweepWorkSource& source, int remote_threads) {
       const std::string line(buffer.begin(), buffer.end());
       const std::size_t space = line.find(' ');
       source.complete(std::stoull(line.substr(0, space)), experiment::decode_episode(line.substr(space + 1)));
+      ++units_by_rank[static_cast<std::size_t>(status.MPI_SOURCE)];
       --outstanding;
     } else {
       throw Error("sweep mpi: unexpected message tag " + std::to_string(status.MPI_TAG));

@@ -9,7 +9,10 @@
 // they are the same for any number of ranks.
 #include <mpi.h>
 
+#include <cstdint>
+#include <functional>
 #include <mutex>
+#include <vector>
 
 #include "rftaxis/experiment/sweep.hpp"
 
@@ -39,7 +42,11 @@ class RemoteWorkSource : public experiment::SweepWorkSource {
 
 /// Rank 0's service loop: hands units of `source` to remote threads and puts their results into
 /// it, until each of the `remote_threads` has been told there is nothing left and every unit handed
-/// out has come back.
-void serve(experiment::SweepWorkSource& source, int remote_threads);
+/// out has come back. `units_by_rank` (size: the world's) counts the results each rank sent.
+/// `each_rank_answered` is called once, when every other rank has had an answer to its first
+/// request (a unit, or nothing left): rank 0 starts its own threads then, so that a sweep of at
+/// least as many units as ranks gives every rank some, however fast its episodes are.
+void serve(experiment::SweepWorkSource& source, int remote_threads, std::vector<std::uint64_t>& units_by_rank,
+           const std::function<void()>& each_rank_answered);
 
 }  // namespace rftaxis::cli::mpi

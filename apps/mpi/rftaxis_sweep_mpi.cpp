@@ -4,8 +4,11 @@
 // names this program), for any N and across resumes.
 #include <mpi.h>
 
+#include <atomic>
+#include <cstdint>
 #include <iostream>
 #include <thread>
+#include <vector>
 
 #include "mpi_work_source.hpp"
 #include "rftaxis/core/error.hpp"
@@ -46,31 +49,46 @@ int run_rank(const cli::SweepOptions& o, int rank) {
     if (status != 0 && rank == 0) std::cerr << "error: " << message << "\n";
     return worst;
   }
-  int threads = o.threads, total = 0;
+  int threads = o.threads, total = 0, world = 1;
   MPI_Reduce(&threads, &total, 1, MPI_INT, MPI_SUM, 0, MPI_COMM_WORLD);
+  MPI_Comm_size(MPI_COMM_WORLD, &world);
   const experiment::SweepEngine engine(*spec);
   if (rank == 0) {
-    if (!o.quiet && journal->done_count() > 0)
-      std::cerr << "sweep: resuming, " << journal->done_count() << " of " << journal->units()
-                << " episodes already done\n";
+    cli::report_opened_journal(*journal, o);
     cli::SweepProgress progress(journal->done_count(), journal->units(), o.quiet);
-    experiment::LocalWorkSource source(*journal, [&](std::uint64_t) { progress.step(); });
-    std::exception_ptr failure;
-    std::thread local([&] {
-      try {
-        engine.run(source, o.threads);
-      } catch (...) {
-        failure = std::current_exception();
-      }
+    std::atomic<std::uint64_t> completed{0};  // by any rank, in this run
+    experiment::LocalWorkSource source(*journal, [&](std::uint64_t) {
+      ++completed;
+      progress.step();
     });
+    std::exception_ptr failure;
+    std::thread local;
+    std::vector<std::uint64_t> units_by_rank(static_cast<std::size_t>(world), 0);
     try {
-      cli::mpi::serve(source, total - o.threads);
+      cli::mpi::serve(source, total - o.threads, units_by_rank, [&] {
+        local = std::thread([&] {
+          try {
+            engine.run(source, o.threads);
+          } catch (...) {
+            failure = std::current_exception();
+          }
+        });
+      });
     } catch (const std::exception& e) {  // the journal cannot be written: nothing can go on
       std::cerr << "error: rank 0: " << e.what() << "\n";
       MPI_Abort(MPI_COMM_WORLD, 1);
     }
-    local.join();
+    if (local.joinable()) local.join();
     if (failure) std::rethrow_exception(failure);
+    // Rank 0's own: every result of this run but those the others sent.
+    std::uint64_t remote = 0;
+    for (std::size_t r = 1; r < units_by_rank.size(); ++r) remote += units_by_rank[r];
+    units_by_rank[0] = completed - remote;
+    if (!o.quiet) {
+      std::cerr << "sweep: " << world << " MPI rank(s), " << total << " thread(s) in all; episodes run by rank:";
+      for (std::size_t r = 0; r < units_by_rank.size(); ++r) std::cerr << (r ? ", " : " ") << r << ": " << units_by_rank[r];
+      std::cerr << "\n";
+    }
     cli::finalise_sweep(*spec, *journal, o);
   } else {
     cli::mpi::RemoteWorkSource source;

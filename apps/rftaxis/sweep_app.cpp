@@ -334,6 +334,15 @@ void finalise_sweep(const SweepSpec& spec, const experiment::SweepJournal& journ
   Finaliser(spec, o).run(journal);
 }
 
+void report_opened_journal(const experiment::SweepJournal& journal, const SweepOptions& o) {
+  if (o.quiet) return;
+  if (journal.discarded_bytes() > 0)
+    std::cerr << "sweep: " << journal.file().string() << ": cut off a torn last line (" << journal.discarded_bytes()
+              << " bytes); that episode is redone\n";
+  if (journal.done_count() > 0)
+    std::cerr << "sweep: resuming, " << journal.done_count() << " of " << journal.units() << " episodes already done\n";
+}
+
 void SweepProgress::step() {
   std::lock_guard lock(mutex_);
   ++done_;
@@ -344,11 +353,7 @@ void SweepProgress::step() {
 int run_sweep(const SweepOptions& o) {
   const SweepSpec spec = experiment::load_sweep_spec(o.spec_file);
   experiment::SweepJournal journal(o.out_dir, sweep_identity_hash(spec), spec.episode_count());
-  if (journal.discarded_bytes() > 0 && !o.quiet)
-    std::cerr << "sweep: " << journal.file().string() << ": cut off a torn last line (" << journal.discarded_bytes()
-              << " bytes); that episode is redone\n";
-  if (!o.quiet && journal.done_count() > 0)
-    std::cerr << "sweep: resuming, " << journal.done_count() << " of " << journal.units() << " episodes already done\n";
+  report_opened_journal(journal, o);
   SweepProgress progress(journal.done_count(), journal.units(), o.quiet);
   experiment::LocalWorkSource source(journal, [&](std::uint64_t) { progress.step(); });
   experiment::SweepEngine(spec).run(source, o.threads);

@@ -27,6 +27,9 @@ std::string sweep_identity_hash(const experiment::SweepSpec& spec);
 /// rename: episodes.csv (one row per episode, in point/episode order), summary.json and summary.csv
 /// (per point, with intervals), provenance.json and the figures (unless no_figures).
 void finalise_sweep(const experiment::SweepSpec& spec, const experiment::SweepJournal& journal, const SweepOptions& o);
+/// The notes on a journal just opened (unless --quiet): a torn last line cut off, a resume.
+/// `rftaxis sweep` and rftaxis_sweep_mpi (rank 0) print the same.
+void report_opened_journal(const experiment::SweepJournal& journal, const SweepOptions& o);
 
 /// A progress line on stderr every few episodes.
 class SweepProgress {

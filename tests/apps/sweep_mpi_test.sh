@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # rftaxis_sweep_mpi (issue 16): mpirun -np 1, 2 and 3 (oversubscribed) write byte-identical final
-# files (the same as `rftaxis sweep` but for provenance.json, which names the program), and an MPI
-# run killed with SIGKILL resumes to the same files. Works as root and as a normal user.
+# files (the same as `rftaxis sweep` but for provenance.json, which names the program), with the
+# world size and every rank's share of the episodes said (each rank ran some), and an MPI run killed
+# with SIGKILL resumes to the same files; a torn journal line is noted as `rftaxis sweep` notes it.
+# Works as root and as a normal user.
 # Usage: sweep_mpi_test.sh RFTAXIS_SWEEP_MPI RFTAXIS_BINARY MPIEXEC SOURCE_DIR WORK_DIR
 set -u
 mpi_bin=$1 bin=$2 mpiexec=$3 src=$4 work=$5
@@ -20,9 +22,17 @@ same() {  # same A B FILES...
 "$bin" sweep "$spec" --out "$work/single" --quiet --no-figures >/dev/null 2>&1 || fail "rftaxis sweep"
 for np in 1 2 3; do
   # From $work/npN with --out out: the same command line, so provenance.json must agree too.
+  # (Not --quiet: rank 0 says how many ranks there were and how many episodes each ran.)
   mkdir -p "$work/np$np"
-  if (cd "$work/np$np" && "${mpi[@]}" -np $np "$mpi_bin" "$spec" --out out --quiet --no-figures) >"$work/np$np.log" 2>&1; then
+  if (cd "$work/np$np" && "${mpi[@]}" -np $np "$mpi_bin" "$spec" --out out --no-figures) >"$work/np$np.log" 2>&1; then
     pass "mpirun -np $np"; else fail "mpirun -np $np"; cat "$work/np$np.log"; fi
+  # The work was spread: np ranks, each ran at least one of the 24 episodes, and they add up.
+  ranks=$(grep -o "episodes run by rank:.*" "$work/np$np.log" | sed 's/^episodes run by rank://; s/,/\n/g')
+  world=$(grep -o "sweep: [0-9]* MPI rank(s)" "$work/np$np.log" | grep -o "[0-9]*")
+  counted=$(grep -c ":" <<<"$ranks") idle=$(awk -F: '$2 + 0 < 1' <<<"$ranks" | wc -l) sum=$(awk -F: '{s += $2} END {print s + 0}' <<<"$ranks")
+  [[ "$world" == "$np" && $counted -eq $np && $idle -eq 0 && $sum -eq 24 ]] \
+    && pass "-np $np: world size $world, every rank ran episodes ($(tr '\n' ' ' <<<"$ranks"))" \
+    || { fail "-np $np: world size '$world', ranks '$(tr '\n' ' ' <<<"$ranks")' (want $np ranks, each > 0, 24 in all)"; cat "$work/np$np.log"; }
 done
 same "$work/np1/out" "$work/single" episodes.csv summary.csv summary.json && pass "-np 1 = rftaxis sweep" || fail "-np 1 differs from rftaxis sweep"
 for np in 2 3; do
@@ -56,6 +66,14 @@ done
 "${mpi[@]}" -np 3 "$mpi_bin" "$spec" --out "$work/resume" --quiet --no-figures >>"$work/resume.log" 2>&1
 same "$work/np1/out" "$work/resume" episodes.csv summary.csv summary.json && pass "killed MPI run resumed on 3 ranks: identical" \
   || { fail "MPI resume differs"; tail "$work/resume.log"; }
+# A torn last journal line is cut off with the same note as `rftaxis sweep` gives, and redone.
+cp -r "$work/np1/out" "$work/torn"
+printf '17 torn-in-the-midd' >>"$work/torn/journal.txt"
+"${mpi[@]}" -np 2 "$mpi_bin" "$spec" --out "$work/torn" --no-figures >"$work/torn.log" 2>&1
+rc=$?
+[[ $rc -eq 0 ]] && grep -q "cut off a torn last line (19 bytes)" "$work/torn.log" \
+  && same "$work/np1/out" "$work/torn" episodes.csv summary.csv summary.json && pass "torn journal line under MPI: noted, same files" \
+  || { fail "torn journal line under MPI: rc $rc"; cat "$work/torn.log"; }
 # A changed spec is refused on every rank count, exit 2.
 sed "s/^runs: 6/runs: 5/; s#\.\./\.\./\.\./examples#$src/examples#" "$spec" >"$work/changed.yaml"
 "${mpi[@]}" -np 2 "$mpi_bin" "$work/changed.yaml" --out "$work/np1/out" --quiet >"$work/changed.log" 2>&1
