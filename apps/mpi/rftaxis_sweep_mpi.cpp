@@ -54,6 +54,7 @@ int run_rank(const cli::SweepOptions& o, int rank) {
   MPI_Comm_size(MPI_COMM_WORLD, &world);
   const experiment::SweepEngine engine(*spec);
   if (rank == 0) {
+    cli::print_sweep_notes(*spec);
     cli::report_opened_journal(*journal, o);
     cli::SweepProgress progress(journal->done_count(), journal->units(), o.quiet);
     std::atomic<std::uint64_t> completed{0};  // by any rank, in this run

@@ -334,6 +334,10 @@ void finalise_sweep(const SweepSpec& spec, const experiment::SweepJournal& journ
   Finaliser(spec, o).run(journal);
 }
 
+void print_sweep_notes(const SweepSpec& spec) {
+  for (const auto& note : spec.notes) std::cerr << "note: " << note << "\n";
+}
+
 void report_opened_journal(const experiment::SweepJournal& journal, const SweepOptions& o) {
   if (o.quiet) return;
   if (journal.discarded_bytes() > 0)
@@ -352,6 +356,7 @@ void SweepProgress::step() {
 
 int run_sweep(const SweepOptions& o) {
   const SweepSpec spec = experiment::load_sweep_spec(o.spec_file);
+  print_sweep_notes(spec);
   experiment::SweepJournal journal(o.out_dir, sweep_identity_hash(spec), spec.episode_count());
   report_opened_journal(journal, o);
   SweepProgress progress(journal.done_count(), journal.units(), o.quiet);

@@ -27,6 +27,9 @@ std::string sweep_identity_hash(const experiment::SweepSpec& spec);
 /// rename: episodes.csv (one row per episode, in point/episode order), summary.json and summary.csv
 /// (per point, with intervals), provenance.json and the figures (unless no_figures).
 void finalise_sweep(const experiment::SweepSpec& spec, const experiment::SweepJournal& journal, const SweepOptions& o);
+/// "note: KEY is ignored by taxis.algorithm=ALG [(at N of M points)]" for each of the spec's notes,
+/// as `simulate` prints them (rftaxis sweep; rftaxis_sweep_mpi on rank 0).
+void print_sweep_notes(const experiment::SweepSpec& spec);
 /// The notes on a journal just opened (unless --quiet): a torn last line cut off, a resume.
 /// `rftaxis sweep` and rftaxis_sweep_mpi (rank 0) print the same.
 void report_opened_journal(const experiment::SweepJournal& journal, const SweepOptions& o);

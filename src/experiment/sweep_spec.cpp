@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <map>
 #include <set>
 #include <sstream>
 
@@ -158,6 +159,11 @@ SweepSpec parse_sweep_spec(const std::string& yaml, const std::string& file) {
     spec.base_text = ss.str();
   }
   std::set<std::string> seen;
+  struct KeyAt {
+    std::string key, key_path, file;
+    int line = 0;
+  };
+  std::vector<KeyAt> axis_keys;  // where each axis key was given, to name it if no point uses it
   auto claim = [&](const MapReader& m, const std::string& field, const std::string& key) {
     if (!seen.insert(key).second) m.fail(field, "duplicate axis: " + key + " is swept (or set) twice");
   };
@@ -180,6 +186,8 @@ SweepSpec parse_sweep_spec(const std::string& yaml, const std::string& file) {
       const std::string key = m.text("key");
       if (key.empty()) m.fail("key", "must name a scenario key, e.g. taxis.algorithm");
       claim(m, "key", key);
+      const auto [where, line] = m.location("key");
+      axis_keys.push_back({key, m.key_path("key"), where, line});
       axis.keys.push_back(key);
       return read_values(m);
     };
@@ -217,10 +225,26 @@ SweepSpec parse_sweep_spec(const std::string& yaml, const std::string& file) {
             "must be a non-negative integer");
   spec.seed = static_cast<std::uint64_t>(seed);
   top.finish();
-  // Every point must be a valid scenario; name the axis key that made it invalid.
+  // Every point must be a valid scenario; name the axis key that made it invalid. Collect the keys
+  // each point's algorithm ignores (what simulate notes), per key and algorithm.
+  std::map<std::pair<std::string, std::string>, std::size_t> ignored;  // (key, algorithm) -> points
+  std::vector<std::size_t> axis_key_ignored(axis_keys.size(), 0);
+  std::vector<std::set<std::string>> axis_key_algorithms(axis_keys.size());
+  const auto covers = [](const std::string& ignored_key, const std::string& key) {
+    return key == ignored_key || key.rfind(ignored_key + ".", 0) == 0;
+  };
   for (std::size_t p = 0; p < spec.point_count(); ++p) {
     try {
-      (void)spec.point_scenario(p);
+      const Scenario point = spec.point_scenario(p);
+      const std::string algorithm = to_string(point.taxis.algorithm);
+      for (const auto& key : point.taxis.ignored) ++ignored[{key, algorithm}];
+      for (std::size_t k = 0; k < axis_keys.size(); ++k)
+        for (const auto& key : point.taxis.ignored)
+          if (covers(key, axis_keys[k].key)) {
+            ++axis_key_ignored[k];
+            axis_key_algorithms[k].insert(algorithm);
+            break;
+          }
     } catch (const ConfigError& e) {
       std::string overrides;
       for (const auto& o : spec.point_overrides(p))
@@ -228,6 +252,21 @@ SweepSpec parse_sweep_spec(const std::string& yaml, const std::string& file) {
       throw ConfigError(file, 0, e.key(),
                         e.reason() + " (at point " + std::to_string(p) + ": " + overrides + "; " + e.file() + ")");
     }
+  }
+  // An axis that no point uses gives identical points and a flat curve: refuse it.
+  for (std::size_t k = 0; k < axis_keys.size(); ++k)
+    if (axis_key_ignored[k] == spec.point_count()) {
+      std::string algorithms;
+      for (const auto& a : axis_key_algorithms[k]) algorithms += (algorithms.empty() ? "" : ", ") + a;
+      throw ConfigError(axis_keys[k].file, axis_keys[k].line, axis_keys[k].key_path,
+                        axis_keys[k].key + " is ignored by every point (taxis.algorithm=" + algorithms +
+                            "): its values would give identical points; sweep it with an algorithm that uses it");
+    }
+  for (const auto& [key_algorithm, points] : ignored) {
+    std::string note = key_algorithm.first + " is ignored by taxis.algorithm=" + key_algorithm.second;
+    if (points < spec.point_count())
+      note += " (at " + std::to_string(points) + " of " + std::to_string(spec.point_count()) + " points)";
+    spec.notes.push_back(std::move(note));
   }
   return spec;
 }

@@ -155,6 +155,19 @@ axes: [{key: taxis.algorithm, values: [fdsa]}]"
 bad zip_lengths axes[0].zip[1].values "$base
 runs: 3
 axes: [{zip: [{key: taxis.gains.a, values: [1, 2]}, {key: taxis.gains.h, values: [1]}]}]"
+# Issue 26: an axis every point ignores (continuous's window under fdsa) is refused, exit 2 with
+# FILE:LINE: KEY: REASON; a key some points ignore is noted as simulate notes it.
+bad ignored_axis axes[0].key "$base
+runs: 3
+axes: [{key: taxis.continuous.window_m, values: [3, 6]}]"
+grep -qF "error: $work/bad_ignored_axis.yaml:3: axes[0].key: taxis.continuous.window_m is ignored by every point (taxis.algorithm=fdsa)" \
+  "$work/bad_ignored_axis.log" && pass "ignored axis: FILE:LINE: KEY: REASON" || { fail "ignored axis message"; cat "$work/bad_ignored_axis.log"; }
+printf '%s\n' "$base" "runs: 1" "set: {taxis.iterations: 20, taxis.continuous.window_m: 3}" \
+  "axes: [{key: taxis.algorithm, values: [fdsa, continuous]}]" >"$work/mixed.yaml"
+"$bin" sweep "$work/mixed.yaml" --out "$work/mixed" --quiet --no-figures >"$work/mixed.log" 2>&1
+rc=$?
+[[ $rc -eq 0 ]] && grep -qF "note: taxis.continuous is ignored by taxis.algorithm=fdsa (at 1 of 2 points)" "$work/mixed.log" \
+  && pass "a key some points ignore is noted" || { fail "no note for a key some points ignore: rc $rc"; cat "$work/mixed.log"; }
 "$bin" sweep "$work/nonexistent.yaml" --out "$work/none" --quiet >"$work/none.log" 2>&1
 [[ $? -eq 2 ]] && grep -q nonexistent.yaml "$work/none.log" && pass "missing spec: exit 2" || fail "missing spec"
 

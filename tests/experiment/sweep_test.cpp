@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -77,6 +78,41 @@ TEST(SweepSpec, BadSpecsNameTheKey) {
             "axes[1].key");
   EXPECT_EQ(key_of("runs: 2\naxes: [{key: taxis.algorithm, values: [warp]}]\n"), "taxis.algorithm");
   EXPECT_EQ(key_of("runs: 2\naxes: [{key: taxis.nonsense, values: [1]}]\n"), "taxis.nonsense");
+}
+
+// Issue 26: an axis that every point's algorithm ignores (taxis.continuous.* under fdsa) gives
+// identical points and a flat curve: refused, naming the axis key and its line. A key ignored at
+// some points only is noted, as simulate notes it.
+TEST(SweepSpec, AnAxisEveryPointIgnoresIsRefusedOneSomeIgnoreIsNoted) {
+  try {
+    (void)parse_sweep_spec("runs: 2\naxes:\n  - {key: taxis.continuous.window_m, values: [2, 4]}\n", "<test>");
+    ADD_FAILURE() << "an axis that every point ignores was accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.file(), "<test>");
+    EXPECT_EQ(e.line(), 3);
+    EXPECT_EQ(e.key(), "axes[0].key");
+    EXPECT_NE(e.reason().find("taxis.continuous.window_m is ignored by every point (taxis.algorithm=fdsa)"),
+              std::string::npos)
+        << e.what();
+  }
+  // The second key of a zip, every point fdsa or spsa.
+  EXPECT_THROW((void)parse_sweep_spec("runs: 2\naxes:\n  - zip:\n    - {key: taxis.algorithm, values: [fdsa, spsa]}\n"
+                                      "    - {key: taxis.chemotaxis.run_length_m, values: [0.5, 1]}\n",
+                                      "<test>"),
+               ConfigError);
+  const SweepSpec mixed = parse_sweep_spec(
+      "runs: 2\nset: {taxis.continuous.window_m: 3}\naxes:\n  - {key: taxis.algorithm, values: [fdsa, continuous]}\n",
+      "<test>");
+  // (The built-in scenario's estimator and gains are noted too, for its continuous point.)
+  EXPECT_NE(std::find(mixed.notes.begin(), mixed.notes.end(),
+                      "taxis.continuous is ignored by taxis.algorithm=fdsa (at 1 of 2 points)"),
+            mixed.notes.end())
+      << ::testing::PrintToString(mixed.notes);
+  const SweepSpec used = parse_sweep_spec(
+      "runs: 2\nset: {taxis.algorithm: continuous}\naxes:\n  - {key: taxis.continuous.window_m, values: [2, 4]}\n",
+      "<test>");
+  for (const auto& note : used.notes) EXPECT_EQ(note.find("taxis.continuous"), std::string::npos) << note;
+  EXPECT_EQ(used.point_count(), 2U);
 }
 
 TEST(EpisodeCodec, RoundTripsEveryFieldExactly) {

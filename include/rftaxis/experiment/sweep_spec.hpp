@@ -31,6 +31,9 @@ struct SweepSpec {
   std::vector<SweepAxis> axes;
   std::uint64_t runs = 0;  ///< episodes per point
   std::uint64_t seed = 1;  ///< master seed (default: the base scenario's)
+  /// What `simulate` notes, over the points: "KEY is ignored by taxis.algorithm=ALG" (with
+  /// "(at N of M points)" when not at all of them). Not part of the identity.
+  std::vector<std::string> notes;
 
   std::size_t point_count() const;
   std::uint64_t episode_count() const { return runs * point_count(); }
@@ -47,8 +50,9 @@ struct SweepSpec {
   std::string identity() const;
 };
 
-/// Reads and validates a spec: strict keys, non-empty axes, no key twice, runs >= 1, and every
-/// point's scenario valid. Throws ConfigError naming the spec file, line and key.
+/// Reads and validates a spec: strict keys, non-empty axes, no key twice, runs >= 1, every point's
+/// scenario valid, and no axis key that every point's algorithm ignores (identical points). Throws
+/// ConfigError naming the spec file, line and key.
 SweepSpec load_sweep_spec(const std::filesystem::path& file);
 SweepSpec parse_sweep_spec(const std::string& yaml, const std::string& file);
 
