@@ -11,9 +11,11 @@ packages=(build-essential cmake pkg-config libeigen3-dev libyaml-cpp-dev libcli1
 packages+=(libroscpp-dev libstd-msgs-dev ros-std-msgs libgeometry-msgs-dev libnav-msgs-dev libactionlib-dev
            libmove-base-msgs-dev librosbag-dev python3-gencpp python3-rosmaster python3-roslaunch python3-rosbag
            python3-rostopic)
-# Python bindings (python/, docs/python.md): pybind11 and the interpreter's headers, numpy, pytest.
-packages+=(python3-dev pybind11-dev python3-numpy python3-pytest)
-# MPI sweeps (rftaxis sweep under mpirun, docs/sweep.md): Debian's OpenMPI.
+# Python bindings (python/, docs/python.md): pybind11 and the interpreter's headers, numpy, pytest;
+# pandas (simulate's episodes as a DataFrame) and matplotlib (examples/python/window_sweep.py), which
+# the Python tests exercise.
+packages+=(python3-dev pybind11-dev python3-numpy python3-pytest python3-pandas python3-matplotlib)
+# MPI sweeps (rftaxis_sweep_mpi under mpirun, docs/sweep.md): Debian's OpenMPI.
 packages+=(libopenmpi-dev openmpi-bin)
 if [[ "${1:-}" == "--with-fuzz" ]]; then packages+=(clang libclang-rt-14-dev); fi
 missing=()

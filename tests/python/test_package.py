@@ -66,9 +66,9 @@ def test_window_sweep_example(source_dir, tmp_path):
     r = subprocess.run([sys.executable, str(script), "--scenario", str(source_dir / "examples" / "open_space.yaml"),
                         "--windows", "3", "6", "--runs", "2", "--threads", "1", "--out", str(png)],
                        capture_output=True, text=True)
-    if importlib.util.find_spec("matplotlib") is None:
-        assert r.returncode == 2 and "needs matplotlib" in r.stderr
-        return
+    # install-deps.sh installs matplotlib, so the example runs for real (issue 26); without it the
+    # example exits 2 saying so, and this test fails rather than passing on that path.
+    assert importlib.util.find_spec("matplotlib") is not None, "matplotlib missing: run scripts/install-deps.sh"
     assert r.returncode == 0, r.stderr
     assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     assert sum(line.startswith("window ") for line in r.stdout.splitlines()) == 2

@@ -60,7 +60,7 @@ def test_episode_columns_equal_the_episodes_csv(cli, open_space, tmp_path):
 
 
 def test_episodes_without_pandas_are_a_dict_of_arrays(open_space, monkeypatch):
-    """What a fresh Debian gets: install-deps.sh does not install pandas."""
+    """What a machine without pandas gets (install-deps.sh installs it; the binding does not need it)."""
     monkeypatch.setitem(sys.modules, "pandas", None)  # import pandas -> ImportError
     s = rftaxis.Scenario.load(open_space)
     cols = rftaxis.simulate(s, runs=2).episodes
@@ -70,7 +70,9 @@ def test_episodes_without_pandas_are_a_dict_of_arrays(open_space, monkeypatch):
 
 
 def test_episodes_with_pandas_are_a_dataframe(open_space):
-    pd = pytest.importorskip("pandas")  # optional: not installed by install-deps.sh
+    # Optional for the binding, but install-deps.sh installs it: a missing pandas fails here rather
+    # than skipping the DataFrame path unseen (issue 26).
+    import pandas as pd
     s = rftaxis.Scenario.load(open_space)
     as_dict = rftaxis.simulate(s, runs=2, frame=False).episodes
     df = rftaxis.simulate(s, runs=2).episodes
