@@ -12,6 +12,8 @@ set_tests_properties(cli.calibrate PROPERTIES TIMEOUT 300)
 add_test(NAME cli.sweep COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sweep_test.sh $<TARGET_FILE:rftaxis_cli>
                                  ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/sweep_out)
 set_tests_properties(cli.sweep PROPERTIES TIMEOUT 300)
+# Issue 26: the docs name no function or type the code does not have.
+add_test(NAME docs.names COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/docs_names_test.sh ${PROJECT_SOURCE_DIR})
 # Issue 26: scripts/test.sh builds every optional suite or fails, unless one is switched off explicitly.
 add_test(NAME scripts.suites COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/suites_test.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}
                                       ${CMAKE_CURRENT_BINARY_DIR}/suites_out)

@@ -47,7 +47,7 @@ struct EpisodeResult {
   double noise_sigma_db = std::numeric_limits<double>::quiet_NaN();  ///< gains: calibrate: the robot's own noise estimate
   double sweep_noise_sigma_db = std::numeric_limits<double>::quiet_NaN();  ///< ... and along its sweeps
   /// Noise-free steepest ascent of the large-scale field from the start reaches the optimum (the
-  /// world has no local peak trapping a perfect local taxis): seek::large_scale_ascent_end.
+  /// world has no local peak trapping a perfect local taxis): seek::large_scale_ascent.
   bool ascent_reaches = false;
   double ascent_reach_path_m = std::numeric_limits<double>::infinity();  ///< that ascent's reach path
   std::string termination;
