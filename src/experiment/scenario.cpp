@@ -2,6 +2,7 @@
 
 #include "rftaxis/experiment/field_survey.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <iostream>
@@ -250,8 +251,11 @@ void read_robot(const MapReader& top, Scenario& s) {
   RobotSpec& robot = s.robot;
   robot.platform = r.choice("platform", {"ground", "flying"}, 0) == 1 ? RobotSpec::Platform::kFlying
                                                                      : RobotSpec::Platform::kGround;
-  robot.start = r.has("start") ? r.vector("start", s.world.dimensions) : s.world.clamp(robot.start);
+  const bool default_start = !r.has("start");
+  robot.start = default_start ? s.world.clamp(robot.start) : r.vector("start", s.world.dimensions);
   if (!s.world.contains(robot.start)) r.fail("start", "start is outside world.bounds");
+  robot.radius_m = r.number("radius_m", robot.radius_m);
+  r.check("radius_m", robot.radius_m >= 0.0 && robot.radius_m <= 5.0, "must be in [0, 5] m");
   robot.speed_mps = r.number("speed_mps", robot.speed_mps);
   r.check("speed_mps", robot.speed_mps > 0.0 && robot.speed_mps <= 50.0, "must be in (0, 50] m/s");
   robot.motor_noise = r.number("motor_noise", robot.motor_noise);
@@ -260,15 +264,27 @@ void read_robot(const MapReader& top, Scenario& s) {
   r.check("hover_jitter_m", robot.hover_jitter_m >= 0.0 && robot.hover_jitter_m < 10.0, "must be in [0, 10) m");
   if (robot.platform == RobotSpec::Platform::kGround && robot.hover_jitter_m > 0.0)
     r.fail("hover_jitter_m", "only a flying robot hovers (platform: flying)");
-  robot.radius_m = r.number("radius_m", robot.radius_m);
-  r.check("radius_m", robot.radius_m >= 0.0 && robot.radius_m <= 5.0, "must be in [0, 5] m");
   for (int i = 0; i < s.world.dimensions; ++i)
     r.check("radius_m", s.world.bounds_max[i] - s.world.bounds_min[i] > 2.0 * robot.radius_m,
             "the robot does not fit between world.bounds");
   const world::FloorPlan floor = make_floor_plan(s);
+  if (default_start && !floor.free(robot.start)) {
+    // Issue 26: the default (2, 2[, 0]) clamped onto the bound of a narrow world (1 m wide) made
+    // every command fail, `rftaxis field` too, which drives no robot. Then it is clamped into the
+    // bounds shrunk by the radius + 5 cm (by half the width where the world is narrower: its
+    // middle); a default start that was free stays where it was.
+    for (int i = 0; i < s.world.dimensions; ++i) {
+      const double lo = s.world.bounds_min[i], hi = s.world.bounds_max[i];
+      const double margin = std::min(robot.radius_m + 0.05, 0.5 * (hi - lo));
+      robot.start[i] = std::clamp(robot.start[i], lo + margin, hi - margin);
+    }
+  }
   if (!floor.free(robot.start))
-    r.fail("start", "the robot (radius_m " + round_trip(robot.radius_m) +
-                        ") at its start overlaps an obstacle (a blocking wall, a blocked map cell or the bounds)");
+    r.fail("start", "the robot (radius_m " + round_trip(robot.radius_m) + ") at its " +
+                        (default_start ? "default start (" + round_trip(robot.start.x()) + ", " +
+                                             round_trip(robot.start.y()) + "; robot.start not given)"
+                                       : std::string("start")) +
+                        " overlaps an obstacle (a blocking wall, a blocked map cell or the bounds)");
   r.finish();
 }
 

@@ -102,6 +102,24 @@ TEST(Scenario, SettingsTheAlgorithmDoesNotUseAreNoted) {
   EXPECT_EQ(s.taxis.ignored, (std::vector<std::string>{"taxis.estimator", "taxis.gains"}));
 }
 
+// Issue 26: the default start (2, 2) clamped onto the bound of a world 1 m wide overlapped the
+// bounds, so every command refused the scenario, `rftaxis field` too, which drives no robot.
+TEST(Scenario, TheDefaultStartFitsANarrowWorld) {
+  std::string yaml = kMinimal;
+  yaml.replace(yaml.find("max: [10, 10]"), 13, "max: [10, 1]");
+  yaml.replace(yaml.find("position: [5, 5]"), 16, "position: [5, 0.5]");
+  const Scenario s = parse_scenario(yaml, "narrow.yaml");
+  EXPECT_EQ(s.robot.start.x(), 2.0);
+  EXPECT_GE(s.robot.start.y() - s.robot.radius_m, 0.0);
+  EXPECT_LE(s.robot.start.y() + s.robot.radius_m, 1.0);
+  EXPECT_TRUE(make_floor_plan(s).free(s.robot.start));
+  // A default start that was free stays where it was; a start given on the bound is still refused.
+  EXPECT_EQ(parse_scenario(kMinimal, "test.yaml").robot.start, Vec3(2, 2, 0));
+  const ConfigError e = expect_error(yaml, {{"robot.start", "[2, 1]"}});
+  EXPECT_EQ(e.key(), "robot.start");
+  EXPECT_NE(std::string(e.what()).find("at its start overlaps"), std::string::npos) << e.what();
+}
+
 TEST(Scenario, DefaultAndShippedExamplesLoad) {
   EXPECT_NO_THROW(default_scenario());
   const std::filesystem::path dir = std::filesystem::path(RFTAXIS_SOURCE_DIR) / "examples";
