@@ -50,6 +50,7 @@ Vec3 parse_point(const std::string& text, int dims) {
 
 int run_field(const FieldOptions& o) {
   const experiment::Scenario s = o.scenario.load();
+  for (const auto& note : s.notes) std::cerr << "note: " << note << "\n";  // the field a node gets
   // The same world episode `episode` of `simulate --seed <scenario seed>` drives in.
   const auto channel = experiment::episode_channel(s, s.seed, o.episode);
   const int dims = s.world.dimensions;

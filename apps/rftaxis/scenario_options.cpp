@@ -16,6 +16,7 @@ experiment::Scenario ScenarioOptions::load() const {
 }
 
 void print_ignored_notes(const experiment::Scenario& s) {
+  for (const auto& note : s.notes) std::cerr << "note: " << note << "\n";
   for (const auto& key : s.taxis.ignored)
     std::cerr << "note: " << key << " is ignored by taxis.algorithm=" << experiment::to_string(s.taxis.algorithm)
               << "\n";

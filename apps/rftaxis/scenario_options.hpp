@@ -17,7 +17,8 @@ struct ScenarioOptions {
   experiment::Scenario load() const;  ///< Throws ConfigError (exit 2).
 };
 
-/// Prints "note: ..." for each scenario key the chosen algorithm ignores.
+/// Prints "note: ..." for each of the scenario's load notes (Scenario::notes: a node the survey
+/// lacks) and each scenario key the chosen algorithm ignores.
 void print_ignored_notes(const experiment::Scenario& s);
 
 }  // namespace rftaxis::cli

@@ -59,7 +59,11 @@ void attach_survey_fields(const MapReader& r, Scenario& s) {
   std::vector<std::size_t> scenario_index;
   for (std::size_t i = 0; i < s.channel.nodes.size(); ++i) {
     const auto& n = s.channel.nodes[i];
-    if (std::find(csv.nodes.begin(), csv.nodes.end(), n.name) == csv.nodes.end()) continue;
+    if (std::find(csv.nodes.begin(), csv.nodes.end(), n.name) == csv.nodes.end()) {
+      s.notes.push_back("radio.survey: node '" + n.name + "' is not in " + survey_file.string() +
+                        ": its field is the synthetic model (path loss, walls, shadowing, fading)");
+      continue;
+    }
     const auto p = std::find_if(positions.begin(), positions.end(), [&](const io::NodePosition& q) { return q.name == n.name; });
     if (p == positions.end())
       throw ConfigError(nodes_file.string(), 0, "node", "node '" + n.name + "' of the survey and the scenario has no position here");

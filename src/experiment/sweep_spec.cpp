@@ -2,6 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -228,6 +229,7 @@ SweepSpec parse_sweep_spec(const std::string& yaml, const std::string& file) {
   // Every point must be a valid scenario; name the axis key that made it invalid. Collect the keys
   // each point's algorithm ignores (what simulate notes), per key and algorithm.
   std::map<std::pair<std::string, std::string>, std::size_t> ignored;  // (key, algorithm) -> points
+  std::vector<std::string> load_notes;  // Scenario::notes of any point, once each
   std::vector<std::size_t> axis_key_ignored(axis_keys.size(), 0);
   std::vector<std::set<std::string>> axis_key_algorithms(axis_keys.size());
   const auto covers = [](const std::string& ignored_key, const std::string& key) {
@@ -238,6 +240,8 @@ SweepSpec parse_sweep_spec(const std::string& yaml, const std::string& file) {
       const Scenario point = spec.point_scenario(p);
       const std::string algorithm = to_string(point.taxis.algorithm);
       for (const auto& key : point.taxis.ignored) ++ignored[{key, algorithm}];
+      for (const auto& note : point.notes)
+        if (std::find(load_notes.begin(), load_notes.end(), note) == load_notes.end()) load_notes.push_back(note);
       for (std::size_t k = 0; k < axis_keys.size(); ++k)
         for (const auto& key : point.taxis.ignored)
           if (covers(key, axis_keys[k].key)) {
@@ -262,6 +266,7 @@ SweepSpec parse_sweep_spec(const std::string& yaml, const std::string& file) {
                         axis_keys[k].key + " is ignored by every point (taxis.algorithm=" + algorithms +
                             "): its values would give identical points; sweep it with an algorithm that uses it");
     }
+  spec.notes = load_notes;
   for (const auto& [key_algorithm, points] : ignored) {
     std::string note = key_algorithm.first + " is ignored by taxis.algorithm=" + key_algorithm.second;
     if (points < spec.point_count())

@@ -96,6 +96,10 @@ TEST(SurveyField, FollowsTheSurveyAndFallsBackToTheLawFarAway) {
   const Scenario s = load_scenario(file);
   ASSERT_EQ(s.survey_nodes.size(), 1u);  // b is not in the survey: synthetic
   EXPECT_EQ(s.channel.measured[1], nullptr);
+  // ...and the load says so (issue 26: it stayed synthetic silently); the commands print it.
+  ASSERT_EQ(s.notes.size(), 1u);
+  EXPECT_EQ(s.notes[0].rfind("radio.survey: node 'b' is not in ", 0), 0u) << s.notes[0];
+  EXPECT_NE(s.notes[0].find("s.csv: its field is the synthetic model"), std::string::npos) << s.notes[0];
   const auto& a = s.survey_nodes[0];
   const radio::MeasuredField& f = *a.field;
   // On the line the field is the survey (the law + the wiggle the law cannot fit); far from it the

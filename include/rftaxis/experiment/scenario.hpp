@@ -127,6 +127,9 @@ struct Scenario {
   std::vector<std::pair<std::string, int>> node_position_at;
   std::optional<SurveyFieldSpec> survey;  ///< radio.survey (experiment/survey_field.hpp)
   std::vector<SurveyFieldNode> survey_nodes;  ///< what radio.survey fitted, per node it measured
+  /// What the load decided without an error, to be said (the commands print "note: ..." with the
+  /// ignored keys): a scenario node that radio.survey lacks keeps the synthetic model.
+  std::vector<std::string> notes;
 };
 
 /// One `--set key.path=value` override; value is YAML (`[1, 2]`, `3.5`, `spsa`).

@@ -31,8 +31,9 @@ struct SweepSpec {
   std::vector<SweepAxis> axes;
   std::uint64_t runs = 0;  ///< episodes per point
   std::uint64_t seed = 1;  ///< master seed (default: the base scenario's)
-  /// What `simulate` notes, over the points: "KEY is ignored by taxis.algorithm=ALG" (with
-  /// "(at N of M points)" when not at all of them). Not part of the identity.
+  /// What `simulate` notes, over the points: each point's Scenario::notes (once), then "KEY is
+  /// ignored by taxis.algorithm=ALG" (with "(at N of M points)" when not at all of them). Not part
+  /// of the identity.
   std::vector<std::string> notes;
 
   std::size_t point_count() const;
