@@ -1,3 +1,4 @@
+# shellcheck shell=bash
 # The optional test suites (ROS, MPI, Python) of scripts/test.sh; sourced, not run.
 #
 # scripts/install-deps.sh installs what each suite needs, so the README's test command builds every

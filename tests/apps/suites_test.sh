@@ -15,15 +15,15 @@ pass() { echo "ok   $1"; passes=$((passes + 1)); }
 fail() { echo "FAIL $1"; failures=$((failures + 1)); }
 source "$src/scripts/suites.sh"
 
-args=$(suite_cmake_args | tr '\n' ' ')
-[[ "$args" == *"-DRFTAXIS_ROS=ON"* && "$args" == *"-DRFTAXIS_MPI=ON"* && "$args" == *"-DRFTAXIS_PYTHON=ON"* ]] \
-  && pass "every suite ON by default: $args" || fail "not every suite ON by default: $args"
-args=$(suite_cmake_args -DRFTAXIS_ROS=OFF -DFOO=1 | tr '\n' ' ')
-[[ "$args" == *"-DRFTAXIS_ROS=OFF"* && "$args" != *"-DRFTAXIS_ROS=ON"* && "$args" == *"-DFOO=1"* ]] \
-  && pass "the user's -DRFTAXIS_ROS=OFF kept: $args" || fail "the user's OFF not kept: $args"
-args=$(suite_cmake_args --sanitize | tr '\n' ' ')
-[[ "$args" == *"-DRFTAXIS_PYTHON=OFF"* && "$args" != *"--sanitize"* ]] \
-  && pass "--sanitize: Python OFF: $args" || fail "--sanitize: $args"
+text=$(suite_cmake_args | tr '\n' ' ')
+[[ "$text" == *"-DRFTAXIS_ROS=ON"* && "$text" == *"-DRFTAXIS_MPI=ON"* && "$text" == *"-DRFTAXIS_PYTHON=ON"* ]] \
+  && pass "every suite ON by default: $text" || fail "not every suite ON by default: $text"
+text=$(suite_cmake_args -DRFTAXIS_ROS=OFF -DFOO=1 | tr '\n' ' ')
+[[ "$text" == *"-DRFTAXIS_ROS=OFF"* && "$text" != *"-DRFTAXIS_ROS=ON"* && "$text" == *"-DFOO=1"* ]] \
+  && pass "the user's -DRFTAXIS_ROS=OFF kept: $text" || fail "the user's OFF not kept: $text"
+text=$(suite_cmake_args --sanitize | tr '\n' ' ')
+[[ "$text" == *"-DRFTAXIS_PYTHON=OFF"* && "$text" != *"--sanitize"* ]] \
+  && pass "--sanitize: Python OFF: $text" || fail "--sanitize: $text"
 
 # pkg-config without roscpp: every .pc file of its search path but roscpp's.
 mkdir -p "$work/pc"
