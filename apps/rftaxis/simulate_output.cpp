@@ -54,16 +54,17 @@ void print_summary_table(std::ostream& out, const experiment::Scenario& s, std::
 void write_episode_header(std::ostream& out) {
   out << "episode,seed,success,final_error_m,estimate_error_m,path_length_m,path_ratio,reach_ratio,packets,time_s,"
          "iterations,holds,arrived,uncertainty_m,rejected_peaks,ascent_reaches,ascent_reach_ratio,noticed_reach_ratio,noise_sigma_db,sweep_noise_sigma_db,"
-         "geodesic_m,contacts,wall_crossings,termination\n";
+         "gain_fallback,geodesic_m,contacts,wall_crossings,termination\n";
 }
 
 void write_episode_row(std::ostream& out, const experiment::EpisodeResult& r) {
   char line[512];
-  std::snprintf(line, sizeof line, "%llu,%llu,%d,%.6f,%.6f,%.6f,%.6f,%.6f,%ld,%.3f,%d,%d,%d,%.3f,%d,%d,%.6f,%.6f,%.4f,%.4f,%.6f,%ld,%ld,%s\n",
+  std::snprintf(line, sizeof line, "%llu,%llu,%d,%.6f,%.6f,%.6f,%.6f,%.6f,%ld,%.3f,%d,%d,%d,%.3f,%d,%d,%.6f,%.6f,%.4f,%.4f,%d,%.6f,%ld,%ld,%s\n",
                 static_cast<unsigned long long>(r.index), static_cast<unsigned long long>(r.seed), r.success ? 1 : 0,
                 r.final_error_m, r.estimate_error_m, r.path_length_m, r.path_ratio(), r.reach_ratio(), r.packets,
                 r.time_s, r.iterations, r.holds, r.arrived ? 1 : 0, r.uncertainty_m, r.rejected_peaks, r.ascent_reaches ? 1 : 0,
-                r.ascent_reach_ratio(), r.noticed_reach_ratio(), r.noise_sigma_db, r.sweep_noise_sigma_db, r.geodesic_m,
+                r.ascent_reach_ratio(), r.noticed_reach_ratio(), r.noise_sigma_db, r.sweep_noise_sigma_db,
+                r.gain_fallback ? 1 : 0, r.geodesic_m,
                 r.contacts, r.wall_crossings, r.termination.c_str());
   out << line << std::flush;  // results are written as they go
 }

@@ -38,6 +38,7 @@ py::dict episode_columns(const std::vector<EpisodeResult>& r) {
   d["noticed_reach_ratio"] = column<double>(r, [](const EpisodeResult& e) { return e.noticed_reach_ratio(); });
   d["noise_sigma_db"] = column<double>(r, [](const EpisodeResult& e) { return e.noise_sigma_db; });
   d["sweep_noise_sigma_db"] = column<double>(r, [](const EpisodeResult& e) { return e.sweep_noise_sigma_db; });
+  d["gain_fallback"] = column<bool>(r, [](const EpisodeResult& e) { return e.gain_fallback; });
   d["geodesic_m"] = column<double>(r, [](const EpisodeResult& e) { return e.geodesic_m; });
   d["contacts"] = column<std::int64_t>(r, [](const EpisodeResult& e) { return e.contacts; });
   d["wall_crossings"] = column<std::int64_t>(r, [](const EpisodeResult& e) { return e.wall_crossings; });

@@ -241,6 +241,7 @@ EpisodeResult run_scenario_episode(const Scenario& s, std::uint64_t master_seed,
   r.rejected_peaks = summary.rejected_peaks;
   r.noise_sigma_db = summary.noise_sigma_db;
   r.sweep_noise_sigma_db = summary.sweep_noise_sigma_db;
+  r.gain_fallback = summary.gain_fallback;
   r.contacts = robot.truth().contacts;
   const Vec3 start = to_vec3(from_vec3(s.robot.start, s.world.dimensions));
   const auto ascent = seek::large_scale_ascent(objective, channel, start, floor.plan, optimum, s.success_radius_m);

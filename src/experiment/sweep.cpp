@@ -95,13 +95,13 @@ std::string encode_episode(const EpisodeResult& r) {
   d(r.geodesic_m), i(r.contacts), i(r.wall_crossings), d(r.success_radius_m), d(r.reach_path_m), i(r.packets),
       d(r.time_s);
   i(r.iterations), i(r.holds), i(int{r.arrived}), d(r.uncertainty_m), i(r.rejected_peaks), d(r.noise_sigma_db);
-  d(r.sweep_noise_sigma_db), i(int{r.ascent_reaches}), d(r.ascent_reach_path_m);
+  d(r.sweep_noise_sigma_db), i(int{r.ascent_reaches}), d(r.ascent_reach_path_m), i(int{r.gain_fallback});
   o << r.termination;
   return o.str();
 }
 
 EpisodeResult decode_episode(const std::string& text) {
-  const Fields f = split(text, 23);
+  const Fields f = split(text, 24);
   std::size_t k = 0;
   const auto d = [&] { return parse_as<double>(f.items[k++]); };
   const auto l = [&] { return parse_as<long>(f.items[k++]); };
@@ -117,7 +117,7 @@ EpisodeResult decode_episode(const std::string& text) {
   r.reach_path_m = d(), r.packets = l(), r.time_s = d(), r.iterations = static_cast<int>(l()),
   r.holds = static_cast<int>(l());
   r.arrived = b(), r.uncertainty_m = d(), r.rejected_peaks = static_cast<int>(l()), r.noise_sigma_db = d();
-  r.sweep_noise_sigma_db = d(), r.ascent_reaches = b(), r.ascent_reach_path_m = d();
+  r.sweep_noise_sigma_db = d(), r.ascent_reaches = b(), r.ascent_reach_path_m = d(), r.gain_fallback = b();
   r.termination = std::string(f.rest);
   return r;
 }

@@ -125,6 +125,7 @@ optim::SaOptions sa_options_for(const Objective& objective, const EpisodeOptions
 struct MeasuredNoise {
   double standing_db = std::numeric_limits<double>::quiet_NaN();  ///< s.d. standing (floored)
   double sweep_db = std::numeric_limits<double>::quiet_NaN();     ///< scatter along the g0 sweeps
+  bool gradient_fallback = false;  ///< |g0| not estimable: 1 dB/m assumed (EpisodeSummary::gain_fallback)
 };
 
 // Gains from the robot's own measurements at `start`, which it returns to: the sample s.d. of the
@@ -155,7 +156,8 @@ optim::GainSchedule calibrated_gains(LegRunner& legs, const optim::Estimator& es
   try {
     c.gradient_magnitude = optim::gradient_magnitude(g0);
   } catch (const Error&) {
-    c.gradient_magnitude = 1.0;  // silent start: fall back to 1 dB/m
+    c.gradient_magnitude = 1.0;  // silent start: fall back to 1 dB/m, and say so in the record
+    noise.gradient_fallback = true;
   }
   c.first_step = o.first_step_m;
   c.min_probe = o.linear_fit ? 3.0 * o.wavelength_m : 0.1;  // a sweep of 2h spans > lambda
@@ -230,6 +232,7 @@ EpisodeSummary run_sa(const Objective& objective, const EpisodeOptions& o, robot
   out.arrived = sa.termination() == optim::Termination::kStalled;
   out.noise_sigma_db = noise.standing_db;
   out.sweep_noise_sigma_db = noise.sweep_db;
+  out.gain_fallback = noise.gradient_fallback;
   return out;
 }
 

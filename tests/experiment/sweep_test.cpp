@@ -123,8 +123,9 @@ TEST(EpisodeCodec, RoundTripsEveryFieldExactly) {
   r.reach_path_m = std::numeric_limits<double>::infinity();
   r.packets = 12345, r.time_s = 99.5, r.iterations = 40, r.holds = 2, r.arrived = true, r.uncertainty_m = 0.25;
   r.rejected_peaks = 1, r.noise_sigma_db = std::nan(""), r.sweep_noise_sigma_db = 2.5, r.ascent_reaches = false;
-  r.ascent_reach_path_m = 17.25, r.termination = "budget exhausted (path)";
+  r.ascent_reach_path_m = 17.25, r.gain_fallback = true, r.termination = "budget exhausted (path)";
   const EpisodeResult b = decode_episode(encode_episode(r));
+  EXPECT_TRUE(b.gain_fallback);
   EXPECT_EQ(encode_episode(b), encode_episode(r));
   EXPECT_EQ(b.final_error_m, r.final_error_m);
   EXPECT_TRUE(std::isinf(b.reach_path_m));

@@ -247,6 +247,25 @@ TEST(TaxisExperiment, CalibratedLinearFitDoesNotDependOnTheReceiverNoise) {
       << "success at 0 dB " << quiet.success_rate() << ", at 6 dB " << noisy.success_rate();
 }
 
+// Issue 26: where the robot cannot estimate the gradient at its start (no packet heard: the
+// receiver's sensitivity is above every reading), the calibration assumes |g0| = 1 dB/m; the
+// episode's record says so. One that hears its node does not.
+TEST(TaxisExperiment, ACalibrationThatCannotEstimateTheGradientSaysSo) {
+  const auto fallbacks = [](const Scenario& s) {
+    MonteCarloOptions o;
+    o.runs = 3;
+    o.seed = s.seed;
+    o.threads = 1;
+    int n = 0;
+    o.on_result = [&](const EpisodeResult& r) { n += r.gain_fallback ? 1 : 0; };
+    run_monte_carlo(s, o);
+    return n;
+  };
+  EXPECT_EQ(fallbacks(room({{"taxis.gains", "calibrate"}, {"taxis.iterations", "2"}, {"radio.sensitivity_dbm", "30"}})),
+            3);
+  EXPECT_EQ(fallbacks(room({{"taxis.gains", "calibrate"}, {"taxis.iterations", "2"}})), 0);
+}
+
 TEST(Quantiles, ExactMedianAndInfinity) {
   Quantiles q;
   for (double v : {3.0, 1.0, 2.0, std::numeric_limits<double>::infinity()}) q.add(v);

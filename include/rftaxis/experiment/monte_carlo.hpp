@@ -46,6 +46,9 @@ struct EpisodeResult {
   int rejected_peaks = 0;        ///< continuous: peaks its check rejected (escapes)
   double noise_sigma_db = std::numeric_limits<double>::quiet_NaN();  ///< gains: calibrate: the robot's own noise estimate
   double sweep_noise_sigma_db = std::numeric_limits<double>::quiet_NaN();  ///< ... and along its sweeps
+  /// gains: calibrate: |g0| could not be estimated at the start, so 1 dB/m was assumed
+  /// (seek::EpisodeSummary::gain_fallback).
+  bool gain_fallback = false;
   /// Noise-free steepest ascent of the large-scale field from the start reaches the optimum (the
   /// world has no local peak trapping a perfect local taxis): seek::large_scale_ascent.
   bool ascent_reaches = false;

@@ -65,6 +65,9 @@ struct EpisodeSummary {
   /// calibration, sweeps (linear fit): the scatter about the trend along its calibration sweeps,
   /// fading included (optim::sweep_noise_sigma; NaN: no sweep). It calibrates on the larger.
   double sweep_noise_sigma_db = std::numeric_limits<double>::quiet_NaN();
+  /// calibration: |g0| could not be estimated at the start (no valid gradient estimate, or a mean
+  /// of zero: e.g. no packet heard), so the gains assume |g0| = 1 dB/m.
+  bool gain_fallback = false;
   bool arrived = false;       ///< the robot declared it is there (continuous: arrival; SA: stopping rule)
   double uncertainty_m = 0;   ///< continuous: radius of the estimate
   int rejected_peaks = 0;     ///< continuous: peaks its check rejected
