@@ -34,3 +34,15 @@ target_compile_options(survey_fuzz PRIVATE -g -O1 -fno-omit-frame-pointer
   -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined)
 target_link_options(survey_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)
 rftaxis_warnings(survey_fuzz)
+
+# locate_fuzz: a survey CSV as a recorded drive through the node belief (rftaxis locate's path): the
+# reader, path order, binning, the belief and its posterior compiled in.
+add_executable(locate_fuzz locate_fuzz.cpp ${_io}/survey_csv.cpp ${PROJECT_SOURCE_DIR}/src/calibrate/survey.cpp
+  ${PROJECT_SOURCE_DIR}/src/locate/belief.cpp ${PROJECT_SOURCE_DIR}/src/locate/wall_counts.cpp
+  ${PROJECT_SOURCE_DIR}/src/radio/walls.cpp ${PROJECT_SOURCE_DIR}/src/core/error.cpp)
+target_include_directories(locate_fuzz PRIVATE ${PROJECT_SOURCE_DIR}/include)
+target_link_libraries(locate_fuzz PRIVATE Eigen3::Eigen)
+target_compile_options(locate_fuzz PRIVATE -g -O1 -fno-omit-frame-pointer
+  -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined)
+target_link_options(locate_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)
+rftaxis_warnings(locate_fuzz)

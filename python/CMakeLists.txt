@@ -10,7 +10,7 @@ set(RFTAXIS_PYTHON_INSTALL_DIR "lib/python${Python3_VERSION_MAJOR}.${Python3_VER
 set(RFTAXIS_PYTHON_BUILD_DIR ${PROJECT_BINARY_DIR}/python CACHE INTERNAL "")
 
 pybind11_add_module(rftaxis_python MODULE NO_EXTRAS
-  src/module.cpp src/errors.cpp src/scenario.cpp src/simulate.cpp src/rssi.cpp src/calibrate.cpp)
+  src/module.cpp src/errors.cpp src/scenario.cpp src/simulate.cpp src/rssi.cpp src/calibrate.cpp src/locate.cpp)
 target_link_libraries(rftaxis_python PRIVATE rftaxis::rftaxis)
 rftaxis_warnings(rftaxis_python)
 set_target_properties(rftaxis_python PROPERTIES OUTPUT_NAME _rftaxis

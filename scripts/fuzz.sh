@@ -1,17 +1,17 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer targets with clang in build-fuzz and runs them, one after the other.
 # Usage: scripts/fuzz.sh [SECONDS=60] [TARGET|all] [extra libFuzzer flags...]
-#   SECONDS is per target; TARGET is radiotap_fuzz, map_fuzz or survey_fuzz (default all).
+#   SECONDS is per target; TARGET is radiotap_fuzz, map_fuzz, survey_fuzz or locate_fuzz (default all).
 # Seeds: radiotap_fuzz: tests/data/io/corpus/*.bin and, when present, ../shared
 #   radiotap-library-check/*.bin; map_fuzz: tests/data/io/maps/corpus/*.{pgm,png} (make_corpus.py there);
-#   survey_fuzz: tests/data/io/survey/corpus/*.csv.
+#   survey_fuzz and locate_fuzz: tests/data/io/survey/corpus/*.csv.
 # Each target's working corpus (seeds + what the fuzzer finds) is build-fuzz/corpus/TARGET; crashes
 # land in build-fuzz/artifacts/TARGET/. Add a crashing input to the seeds (make_corpus.py) once fixed.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 seconds=${1:-60}
 shift || true
-targets=(radiotap_fuzz map_fuzz survey_fuzz)
+targets=(radiotap_fuzz map_fuzz survey_fuzz locate_fuzz)
 if [[ $# -gt 0 && "$1" != -* ]]; then
   if [[ "$1" != all ]]; then targets=("$1"); fi
   shift
@@ -44,8 +44,12 @@ for target in "${targets[@]}"; do
       cp "$root"/tests/data/io/survey/corpus/*.csv "$corpus/"
       flags=(-max_len=4096 -dict="$root/fuzz/survey_fuzz.dict")
       ;;
+    locate_fuzz)
+      cp "$root"/tests/data/io/survey/corpus/*.csv "$corpus/"
+      flags=(-max_len=4096 -dict="$root/fuzz/survey_fuzz.dict")
+      ;;
     *)
-      echo "fuzz.sh: unknown target $target (radiotap_fuzz, map_fuzz, survey_fuzz)" >&2
+      echo "fuzz.sh: unknown target $target (radiotap_fuzz, map_fuzz, survey_fuzz, locate_fuzz)" >&2
       exit 2
       ;;
   esac

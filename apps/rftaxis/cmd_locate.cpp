@@ -25,8 +25,6 @@
 namespace rftaxis::cli {
 namespace {
 
-constexpr std::size_t kMinReadings = 10;
-
 struct LocateCliOptions {
   std::string survey;
   ScenarioOptions scenario;
@@ -50,7 +48,7 @@ struct LocateCliOptions {
 // Option names of LocateOptions::validate as the command's flags.
 [[noreturn]] void rethrow_as_flag(const ConfigError& e) {
   static const std::map<std::string, std::string> flags = {
-      {"grid_m", "--grid"}, {"heights_m", "--heights"}, {"bin_m", "--bin"}, {"radius_m", "--radius"}, {"weight", "--weight"}};
+      {"grid_m", "--grid"}, {"heights_m", "--heights"}, {"bin_m", "--bin"}, {"radius_m", "--radius"}, {"weight", "--weight"}, {"correlation_m", "--correlation"}};
   const auto it = flags.find(e.key());
   if (e.file() == "<locate options>") throw ConfigError("<command line>", 0, it != flags.end() ? it->second : e.key(), e.reason());
   throw e;
@@ -85,57 +83,8 @@ std::vector<double> parse_heights(const std::string& text) {
   return h;
 }
 
-nlohmann::json vec(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
-nlohmann::json vec(const Vec2& v) { return {v.x(), v.y()}; }
-
-struct Truth {
-  Vec3 position = Vec3::Zero();
-};
-
-nlohmann::json node_json(const experiment::NodeLocation& n, const locate::LocateOptions& options, const std::optional<Truth>& truth) {
-  const locate::Posterior& p = n.posterior;
-  nlohmann::json heights = nlohmann::json::array();
-  for (std::size_t h = 0; h < p.heights_m.size(); ++h) heights.push_back({{"height_m", p.heights_m[h]}, {"p", p.height_probability[h]}});
-  nlohmann::json j = {
-      {"name", n.name},
-      {"readings", n.readings},
-      {"bins", n.bins},
-      {"path_m", n.path_m},
-      {"estimate_m", vec(n.estimate_m)},
-      {"map_m", vec(n.map_m)},
-      {"height_m", {{"mean", n.height_mean_m}, {"sd", n.height_sd_m}, {"above_antenna_z_m", p.reference_z_m}, {"posterior", heights}}},
-      {"credible", {{"r50_m", n.r50.radius_m}, {"r90_m", n.r90.radius_m}, {"area50_m2", n.r50.area_m2}, {"area90_m2", n.r90.area_m2}}},
-      {"p_within_radius", n.p_within_radius},
-      {"evidence_weight", p.evidence_weight},
-      {"residual_lag1", p.residual_lag1},
-      {"radius_m", options.radius_m},
-      {"radio_at_map",
-       {{"p0_dbm", n.radio.theta[0]}, {"exponent", n.radio.theta[1]}, {"wall_loss_db", n.radio.theta[2]},
-        {"pattern_exponent", n.radio.theta[3]}, {"sd", {n.radio.theta_sd[0], n.radio.theta_sd[1], n.radio.theta_sd[2], n.radio.theta_sd[3]}},
-        {"sigma_db", n.radio.sigma_db}}},
-      {"baseline", {{"method", "free log-distance fit (isotropic, no walls)"}, {"estimate_m", vec(n.baseline.position_m)},
-                    {"p0_dbm", n.baseline.p0_dbm}, {"exponent", n.baseline.exponent}, {"rmse_db", n.baseline.rmse_db}}}};
-  if (truth) {
-    const Vec2 t = truth->position.head<2>();
-    j["truth"] = {{"position_m", vec(truth->position)},
-                  {"error_m", (n.estimate_m.head<2>() - t).norm()},
-                  {"map_error_m", (n.map_m.head<2>() - t).norm()},
-                  {"inside_50", p.inside(n.r50, t)},
-                  {"inside_90", p.inside(n.r90, t)},
-                  {"baseline_error_m", (n.baseline.position_m - t).norm()}};
-  }
-  nlohmann::json curve = nlohmann::json::array();
-  for (const auto& c : n.curve) {
-    nlohmann::json cj = {{"path_m", c.path_m}, {"r90_m", c.r90_m}};
-    if (c.error_m >= 0.0) cj["error_m"] = c.error_m, cj["inside_90"] = c.inside_90;
-    curve.push_back(cj);
-  }
-  j["curve"] = curve;
-  return j;
-}
-
 void posterior_figure(const experiment::NodeLocation& n, const experiment::LocateFloor& floor,
-                      const std::vector<locate::PathReading>& readings, const std::optional<Truth>& truth,
+                      const std::vector<locate::PathReading>& readings, const std::optional<Vec3>& truth,
                       const std::filesystem::path& image) {
   const locate::Posterior& p = n.posterior;
   const auto& g = p.grid;
@@ -177,7 +126,7 @@ void posterior_figure(const experiment::NodeLocation& n, const experiment::Locat
   m.paths.push_back(edge);
   m.markers.push_back({n.estimate_m.head<2>(), "estimate", "pt 1 ps 3 lw 3 lc rgb 'cyan'"});
   m.markers.push_back({n.baseline.position_m, "free fit", "pt 6 ps 2 lw 2 lc rgb 'orange'"});
-  if (truth) m.markers.push_back({truth->position.head<2>(), "truth", "pt 2 ps 3 lw 3 lc rgb 'red'"});
+  if (truth) m.markers.push_back({truth->head<2>(), "truth", "pt 2 ps 3 lw 3 lc rgb 'red'"});
   plot::render(m, image);
 }
 
@@ -269,113 +218,55 @@ int run_locate(LocateCliOptions o) {
     }
   }
   if (o.survey.empty()) throw ConfigError("<command line>", 0, "survey", "give a survey CSV (or --simulate N with --scenario)");
-  const io::SurveyCsv csv = io::read_survey_csv(o.survey);
-  std::vector<experiment::DriveReadings> drives = experiment::drive_readings(csv);
-  // Which nodes.
-  std::vector<experiment::DriveReadings> chosen;
-  if (o.nodes.empty()) {
-    chosen = drives;
-  } else {
-    for (const auto& name : o.nodes) {
-      const auto it = std::find_if(drives.begin(), drives.end(), [&](const auto& d) { return d.name == name; });
-      if (it == drives.end()) throw ConfigError(o.survey, 0, "--node", "node '" + name + "' has no readings in the survey");
-      chosen.push_back(*it);
-    }
-  }
-  for (const auto& d : chosen)
-    if (d.readings.size() < kMinReadings)
-      throw ConfigError(o.survey, d.first_line, "node",
-                        "node '" + d.name + "' has " + std::to_string(d.readings.size()) + " readings, fewer than the " +
-                            std::to_string(kMinReadings) + " a belief needs");
-  // The floor.
-  experiment::LocateFloor floor;
+  experiment::LocateRequest q;
+  q.survey = o.survey;
+  q.scenario = scenario;
   if (!o.bounds.empty()) {
     const auto b = parse_numbers(o.bounds, ',', "--bounds");
-    if (b.size() != 4 || !(b[2] > b[0]) || !(b[3] > b[1]))
-      throw ConfigError("<command line>", 0, "--bounds", "expected X0,Y0,X1,Y1 with X1 > X0 and Y1 > Y0, got '" + o.bounds + "'");
-    if (scenario) floor = experiment::locate_floor(*scenario);
-    floor.min_m = Vec2(b[0], b[1]), floor.max_m = Vec2(b[2], b[3]);
-    floor.source = scenario ? scenario->source + " (bounds from --bounds)" : "--bounds";
-  } else if (scenario) {
-    floor = experiment::locate_floor(*scenario);
-  } else {
-    std::vector<Vec3> all;
-    for (const auto& d : chosen)
-      for (const auto& r : d.readings) all.push_back(r.position);
-    floor = experiment::locate_floor_from_extent(all, o.margin_m);
+    if (b.size() != 4) throw ConfigError("<command line>", 0, "--bounds", "expected X0,Y0,X1,Y1, got '" + o.bounds + "'");
+    q.bounds = std::array<double, 4>{b[0], b[1], b[2], b[3]};
   }
-  // Memory, before any allocation.
-  const world::GridGeometry grid = [&] {
-    try {
-      return experiment::locate_grid(floor, o.locate.grid_m);
-    } catch (const ConfigError& e) {
-      rethrow_as_flag(e);
-    }
-  }();
-  const double need = locate::belief_memory_bytes(grid, o.locate.heights_m.size());
-  if (need > o.locate.max_memory_bytes) {
-    std::ostringstream os;
-    os << "a belief over " << grid.width << " x " << grid.height << " cells x " << o.locate.heights_m.size()
-       << " heights needs " << std::setprecision(3) << need / 1e6 << " MB, more than the limit of "
-       << o.locate.max_memory_bytes / 1e6 << " MB: raise --grid or give fewer --heights";
-    throw ConfigError("<command line>", 0, "--grid", os.str());
+  q.margin_m = o.margin_m;
+  q.nodes = o.nodes;
+  if (!o.truth_file.empty()) q.truth = o.truth_file;
+  q.options = o.locate;
+  q.curve_step_m = o.curve_step_m;
+  experiment::LocateReport report;
+  try {
+    report = experiment::run_locate(q);
+  } catch (const ConfigError& e) {
+    rethrow_as_flag(e);
   }
-  std::map<std::string, Truth> truth;
-  if (!o.truth_file.empty())
-    for (const auto& p : io::read_node_positions_csv(o.truth_file)) truth[p.name] = {p.position};
-
-  nlohmann::json nodes = nlohmann::json::array();
-  std::vector<experiment::NodeLocation> results;
-  for (const auto& d : chosen) {
-    // The receiver's antenna height: the readings' median z (a ground robot's tag; heights are above it).
-    std::vector<double> zs;
-    for (const auto& r : d.readings) zs.push_back(r.position.z());
-    std::nth_element(zs.begin(), zs.begin() + zs.size() / 2, zs.end());
-    const double z_ref = zs[zs.size() / 2];
-    const auto t = truth.find(d.name);
-    const std::optional<Truth> tr = t == truth.end() ? std::nullopt : std::optional<Truth>(t->second);
-    const std::optional<Vec2> t2 = tr ? std::optional<Vec2>(tr->position.head<2>()) : std::nullopt;
-    experiment::NodeLocation loc = experiment::locate_node(d.name, d.readings, z_ref, floor, o.locate, t2, o.curve_step_m);
-    nodes.push_back(node_json(loc, o.locate, tr));
-    if (!o.out.empty() && o.figures) {
-      std::filesystem::create_directories(o.out);
-      posterior_figure(loc, floor, d.readings, tr, std::filesystem::path(o.out) / ("posterior_" + d.name + ".png"));
-      if (!loc.curve.empty()) curve_figure(loc, std::filesystem::path(o.out) / ("curve_" + d.name + ".png"));
-    }
-    results.push_back(std::move(loc));
-  }
-  nlohmann::json report = {{"survey", o.survey},
-                           {"floor", floor.source},
-                           {"bounds_m", {floor.min_m.x(), floor.min_m.y(), floor.max_m.x(), floor.max_m.y()}},
-                           {"walls", floor.walls.size()},
-                           {"grid_m", o.locate.grid_m},
-                           {"heights_m", o.locate.heights_m},
-                           {"bin_m", o.locate.bin_m},
-                           {"weight", o.locate.weight},
-                           {"nodes", nodes}};
   if (!o.out.empty()) {
     std::filesystem::create_directories(o.out);
-    std::ofstream(std::filesystem::path(o.out) / "locate.json") << report.dump(2) << "\n";
+    std::ofstream(std::filesystem::path(o.out) / "locate.json") << report.json.dump(2) << "\n";
+    if (o.figures)
+      for (std::size_t i = 0; i < report.nodes.size(); ++i) {
+        const auto& n = report.nodes[i];
+        const auto t = report.truth.find(n.name);
+        const std::optional<Vec3> truth = t == report.truth.end() ? std::nullopt : std::optional<Vec3>(t->second);
+        posterior_figure(n, report.floor, report.drives[i].readings, truth, std::filesystem::path(o.out) / ("posterior_" + n.name + ".png"));
+        if (!n.curve.empty()) curve_figure(n, std::filesystem::path(o.out) / ("curve_" + n.name + ".png"));
+      }
   }
   if (o.json) {
-    std::cout << report.dump(2) << "\n";
+    std::cout << report.json.dump(2) << "\n";
     return 0;
   }
   std::cout << std::fixed << std::setprecision(2);
   std::cout << "node        readings bins  estimate [m]      height [m]   r50 [m] r90 [m]  P(<" << o.locate.radius_m
             << " m)  free fit [m]";
-  if (!truth.empty()) std::cout << "   error [m] in90  free-fit error [m]";
+  if (!report.truth.empty()) std::cout << "   error [m] in90  free-fit error [m]";
   std::cout << "\n";
-  for (std::size_t i = 0; i < results.size(); ++i) {
-    const auto& n = results[i];
+  for (const auto& n : report.nodes) {
     std::cout << std::left << std::setw(12) << n.name << std::right << std::setw(8) << n.readings << std::setw(5) << n.bins
               << "  (" << std::setw(5) << n.estimate_m.x() << ", " << std::setw(5) << n.estimate_m.y() << ")  "
               << std::setw(4) << n.height_mean_m << " +- " << std::setw(4) << n.height_sd_m << std::setw(8) << n.r50.radius_m
               << std::setw(8) << n.r90.radius_m << std::setw(10) << n.p_within_radius << "  (" << std::setw(5)
               << n.baseline.position_m.x() << ", " << std::setw(5) << n.baseline.position_m.y() << ")";
-    const auto t = truth.find(n.name);
-    if (t != truth.end()) {
-      const Vec2 p = t->second.position.head<2>();
+    const auto t = report.truth.find(n.name);
+    if (t != report.truth.end()) {
+      const Vec2 p = t->second.head<2>();
       std::cout << std::setw(11) << (n.estimate_m.head<2>() - p).norm() << "  " << (n.posterior.inside(n.r90, p) ? "yes " : "no  ")
                 << std::setw(12) << (n.baseline.position_m - p).norm();
     }
@@ -402,8 +293,11 @@ void add_locate_command(CLI::App& app, int& exit_code) {
   sub->add_option("--heights", o->heights, "Node height hypotheses above the receiver's antenna [m]: FROM:TO:STEP or a list h1,h2")
       ->capture_default_str();
   sub->add_option("--bin", o->locate.bin_m, "Path length per bin of readings [m] (0: every reading its own)")->capture_default_str();
+  sub->add_option("--correlation", o->locate.correlation_m,
+                  "The shadowing correlation distance the robot assumes [m]: each bin counts w = tanh(bin / (2 correlation)) (0: 1)")
+      ->capture_default_str();
   sub->add_option("--weight", o->locate.weight,
-                  "Each bin's likelihood to this power in (0, 1] (0: from the residuals' lag-1 correlation along the drive)")
+                  "A fixed weight w in (0, 1] of each bin's likelihood (0: w = tanh(bin / (2 correlation)))")
       ->capture_default_str();
   sub->add_option("--radius", o->locate.radius_m, "Report P(node within this radius of the estimate) [m]")->capture_default_str();
   sub->add_option("--curve-step", o->curve_step_m, "Error and 90 % radius every this many metres of the drive (0: no curve)")

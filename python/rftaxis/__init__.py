@@ -34,10 +34,12 @@ __all__ = [
     "Simulation",
     "Episode",
     "Calibration",
+    "Location",
     "simulate",
     "episode",
     "read_rssi",
     "calibrate",
+    "locate",
 ]
 
 PathLike = Union[str, "os.PathLike[str]"]
@@ -178,3 +180,38 @@ def calibrate(
         os.fspath(survey), nodes_arg, fspath(nodes_file), scenario, fspath(test), **options
     )
     return Calibration(report, radio_yaml)
+
+
+class Location(NamedTuple):
+    """What locate() returns."""
+
+    report: Dict[str, Any]
+    """locate.json: the object ``rftaxis locate --json`` prints."""
+    posteriors: Dict[str, Dict[str, Any]]
+    """Per node: ``probability`` (ny, nx) p(cell) with row 0 the bottom row (y up), ``probability_by_height``
+    (heights, ny, nx), the cell centres ``x_m`` (nx) and ``y_m`` (ny), ``heights_m`` and
+    ``height_probability``, and ``reference_z_m`` (the receiver antenna the heights are above)."""
+
+
+def locate(
+    survey: PathLike,
+    scenario: Optional[Scenario] = None,
+    bounds: Optional[Sequence[float]] = None,
+    nodes: Optional[Sequence[str]] = None,
+    truth: Optional[PathLike] = None,
+    **options: Any,
+) -> Location:
+    """Where is the node? ``rftaxis locate SURVEY`` as a call (docs/locate.md).
+
+    survey: a recorded drive, tidy CSV x_m,y_m[,z_m],node,rssi_dbm[,time_s]. scenario: the floor plan
+    (world.bounds, walls, map; never its nodes). bounds: (x0, y0, x1, y1) [m]. nodes: which to locate
+    (default all). truth: node positions CSV, for scoring only. options (the CLI's flags): margin_m,
+    grid_m, heights_m (a list), bin_m, correlation_m, weight, radius_m, curve_step_m; defaults as the CLI's. The
+    report's numbers equal the CLI's to the last bit.
+    """
+    fspath = lambda p: None if p is None else os.fspath(p)  # noqa: E731
+    b = None if bounds is None else [float(v) for v in bounds]
+    report, posteriors = _rftaxis._locate(
+        os.fspath(survey), scenario, b, nodes=list(nodes or []), truth=fspath(truth), **options
+    )
+    return Location(report, posteriors)

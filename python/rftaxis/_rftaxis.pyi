@@ -94,3 +94,18 @@ def _calibrate(
     seed: int = ...,
     threads: int = ...,
 ) -> Tuple[Dict[str, Any], str]: ...
+def _locate(
+    survey: str,
+    scenario: Optional[Scenario] = None,
+    bounds: Optional[List[float]] = None,
+    margin_m: float = ...,
+    nodes: List[str] = ...,
+    truth: Optional[str] = None,
+    grid_m: float = ...,
+    heights_m: List[float] = ...,
+    bin_m: float = ...,
+    correlation_m: float = ...,
+    weight: float = ...,
+    radius_m: float = ...,
+    curve_step_m: float = ...,
+) -> Tuple[Dict[str, Any], Dict[str, Dict[str, Any]]]: ...

@@ -33,6 +33,7 @@ void bind_scenario(py::module_& m);   // Scenario, Field
 void bind_simulate(py::module_& m);   // simulate, episode
 void bind_rssi(py::module_& m);       // read_rssi
 void bind_calibrate(py::module_& m);  // calibrate
+void bind_locate(py::module_& m);     // locate
 
 /// nlohmann::json -> dict / list / float / int / str / bool / None.
 py::object to_python(const nlohmann::json& j);

@@ -8,4 +8,5 @@ PYBIND11_MODULE(_rftaxis, m) {
   rftaxis::python::bind_simulate(m);
   rftaxis::python::bind_rssi(m);
   rftaxis::python::bind_calibrate(m);
+  rftaxis::python::bind_locate(m);
 }

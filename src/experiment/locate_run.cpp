@@ -1,6 +1,7 @@
 #include "rftaxis/experiment/locate_run.hpp"
 
 #include <algorithm>
+#include <iomanip>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -245,6 +246,135 @@ std::vector<LocateCheckRow> locate_check(const Scenario& scenario, std::uint64_t
     rows.push_back(r);
   }
   return rows;
+}
+
+}  // namespace rftaxis::experiment
+
+namespace rftaxis::experiment {
+namespace {
+
+nlohmann::json vec(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
+nlohmann::json vec(const Vec2& v) { return {v.x(), v.y()}; }
+
+}  // namespace
+
+nlohmann::json locate_json(const NodeLocation& n, const locate::LocateOptions& options, const std::optional<Vec3>& truth) {
+  const locate::Posterior& p = n.posterior;
+  nlohmann::json heights = nlohmann::json::array();
+  for (std::size_t h = 0; h < p.heights_m.size(); ++h) heights.push_back({{"height_m", p.heights_m[h]}, {"p", p.height_probability[h]}});
+  nlohmann::json j = {
+      {"name", n.name},
+      {"readings", n.readings},
+      {"bins", n.bins},
+      {"path_m", n.path_m},
+      {"estimate_m", vec(n.estimate_m)},
+      {"map_m", vec(n.map_m)},
+      {"height_m", {{"mean", n.height_mean_m}, {"sd", n.height_sd_m}, {"above_antenna_z_m", p.reference_z_m}, {"posterior", heights}}},
+      {"credible", {{"r50_m", n.r50.radius_m}, {"r90_m", n.r90.radius_m}, {"area50_m2", n.r50.area_m2}, {"area90_m2", n.r90.area_m2}}},
+      {"p_within_radius", n.p_within_radius},
+      {"radius_m", options.radius_m},
+      {"evidence_weight", p.evidence_weight},
+      {"radio_at_map",
+       {{"p0_dbm", n.radio.theta[0]}, {"exponent", n.radio.theta[1]}, {"wall_loss_db", n.radio.theta[2]},
+        {"pattern_exponent", n.radio.theta[3]}, {"sd", {n.radio.theta_sd[0], n.radio.theta_sd[1], n.radio.theta_sd[2], n.radio.theta_sd[3]}},
+        {"sigma_db", n.radio.sigma_db}}},
+      {"baseline", {{"method", "free log-distance fit (isotropic, no walls)"}, {"estimate_m", vec(n.baseline.position_m)},
+                    {"p0_dbm", n.baseline.p0_dbm}, {"exponent", n.baseline.exponent}, {"rmse_db", n.baseline.rmse_db}}}};
+  if (truth) {
+    const Vec2 t = truth->head<2>();
+    j["truth"] = {{"position_m", vec(*truth)},
+                  {"error_m", (n.estimate_m.head<2>() - t).norm()},
+                  {"map_error_m", (n.map_m.head<2>() - t).norm()},
+                  {"inside_50", p.inside(n.r50, t)},
+                  {"inside_90", p.inside(n.r90, t)},
+                  {"baseline_error_m", (n.baseline.position_m - t).norm()}};
+  }
+  nlohmann::json curve = nlohmann::json::array();
+  for (const auto& c : n.curve) {
+    nlohmann::json cj = {{"path_m", c.path_m}, {"r90_m", c.r90_m}};
+    if (c.error_m >= 0.0) cj["error_m"] = c.error_m, cj["inside_90"] = c.inside_90;
+    curve.push_back(cj);
+  }
+  j["curve"] = curve;
+  return j;
+}
+
+LocateReport run_locate(const LocateRequest& q) {
+  q.options.validate();
+  LocateReport out;
+  const io::SurveyCsv csv = io::read_survey_csv(q.survey);
+  const std::string file = q.survey.string();
+  std::vector<DriveReadings> drives = drive_readings(csv);
+  if (q.nodes.empty()) {
+    out.drives = drives;
+  } else {
+    for (const auto& name : q.nodes) {
+      const auto it = std::find_if(drives.begin(), drives.end(), [&](const auto& d) { return d.name == name; });
+      if (it == drives.end()) throw ConfigError(file, 0, "--node", "node '" + name + "' has no readings in the survey");
+      out.drives.push_back(*it);
+    }
+  }
+  for (const auto& d : out.drives)
+    if (d.readings.size() < kMinLocateReadings)
+      throw ConfigError(file, d.first_line, "node",
+                        "node '" + d.name + "' has " + std::to_string(d.readings.size()) + " readings, fewer than the " +
+                            std::to_string(kMinLocateReadings) + " a belief needs");
+  if (q.bounds) {
+    const auto& b = *q.bounds;
+    if (!(b[2] > b[0]) || !(b[3] > b[1])) throw ConfigError("<command line>", 0, "--bounds", "needs X1 > X0 and Y1 > Y0");
+    if (q.scenario) out.floor = locate_floor(*q.scenario);
+    out.floor.min_m = Vec2(b[0], b[1]), out.floor.max_m = Vec2(b[2], b[3]);
+    out.floor.source = q.scenario ? q.scenario->source + " (bounds from --bounds)" : "--bounds";
+    if (q.scenario && q.scenario->world.map_grid) {
+      // The map must still cover the bounds asked for.
+      Scenario s = *q.scenario;
+      s.world.bounds_min.head<2>() = out.floor.min_m, s.world.bounds_max.head<2>() = out.floor.max_m;
+      (void)locate_floor(s);
+    }
+  } else if (q.scenario) {
+    out.floor = locate_floor(*q.scenario);
+  } else {
+    std::vector<Vec3> all;
+    for (const auto& d : out.drives)
+      for (const auto& r : d.readings) all.push_back(r.position);
+    out.floor = locate_floor_from_extent(all, q.margin_m);
+  }
+  // Memory, before any allocation.
+  const world::GridGeometry grid = locate_grid(out.floor, q.options.grid_m);
+  const double need = locate::belief_memory_bytes(grid, q.options.heights_m.size());
+  if (need > q.options.max_memory_bytes) {
+    std::ostringstream os;
+    os << "a belief over " << grid.width << " x " << grid.height << " cells x " << q.options.heights_m.size()
+       << " heights needs " << std::setprecision(3) << need / 1e6 << " MB, more than the limit of "
+       << q.options.max_memory_bytes / 1e6 << " MB: use a coarser grid or fewer heights";
+    throw ConfigError("<locate options>", 0, "grid_m", os.str());
+  }
+  if (q.truth)
+    for (const auto& p : io::read_node_positions_csv(*q.truth)) out.truth[p.name] = p.position;
+  nlohmann::json nodes = nlohmann::json::array();
+  for (const auto& d : out.drives) {
+    // The receiver's antenna height: the readings' median z (a ground robot's tag; heights are above it).
+    std::vector<double> zs;
+    for (const auto& r : d.readings) zs.push_back(r.position.z());
+    std::nth_element(zs.begin(), zs.begin() + static_cast<std::ptrdiff_t>(zs.size() / 2), zs.end());
+    const double z_ref = zs[zs.size() / 2];
+    const auto t = out.truth.find(d.name);
+    const std::optional<Vec3> truth = t == out.truth.end() ? std::nullopt : std::optional<Vec3>(t->second);
+    const std::optional<Vec2> t2 = truth ? std::optional<Vec2>(truth->head<2>()) : std::nullopt;
+    out.nodes.push_back(locate_node(d.name, d.readings, z_ref, out.floor, q.options, t2, q.curve_step_m));
+    nodes.push_back(locate_json(out.nodes.back(), q.options, truth));
+  }
+  out.json = {{"survey", file},
+              {"floor", out.floor.source},
+              {"bounds_m", {out.floor.min_m.x(), out.floor.min_m.y(), out.floor.max_m.x(), out.floor.max_m.y()}},
+              {"walls", out.floor.walls.size()},
+              {"grid_m", q.options.grid_m},
+              {"heights_m", q.options.heights_m},
+              {"bin_m", q.options.bin_m},
+              {"correlation_m", q.options.correlation_m},
+              {"evidence_weight", q.options.evidence_weight()},
+              {"nodes", nodes}};
+  return out;
 }
 
 }  // namespace rftaxis::experiment

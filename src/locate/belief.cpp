@@ -19,8 +19,6 @@ namespace {
 constexpr std::size_t kTileCells = 64;   // cells folded together (their statistics stay in L1/L2)
 constexpr std::size_t kQueueBins = 32;    // bins queued before add() folds them in
 constexpr double kTenOverLn10 = 4.34294481903251827651;
-constexpr std::size_t kMinBinsForWeight = 10;  // fewer: the residuals' lag-1 correlation is noise; w = 1
-constexpr double kMaxLag1 = 0.95;               // w >= 0.026: a bin is never worth nothing
 
 [[noreturn]] void fail(const std::string& key, const std::string& reason) {
   throw ConfigError("<locate options>", 0, key, reason);
@@ -146,13 +144,21 @@ void LocateOptions::validate() const {
     if (i > 0 && !(heights_m[i] > heights_m[i - 1])) fail("heights_m", "heights must increase");
   }
   if (!(std::isfinite(bin_m) && bin_m >= 0.0 && bin_m <= 100.0)) fail("bin_m", "must be in [0, 100] m");
-  if (!(std::isfinite(weight) && weight >= 0.0 && weight <= 1.0)) fail("weight", "must be in [0, 1] (0: from the residuals' correlation)");
+  if (!(std::isfinite(weight) && weight >= 0.0 && weight <= 1.0)) fail("weight", "must be in [0, 1] (0: from correlation_m)");
+  if (!(std::isfinite(correlation_m) && correlation_m >= 0.0 && correlation_m <= 1000.0))
+    fail("correlation_m", "must be in [0, 1000] m");
   if (!(std::isfinite(reference_distance_m) && reference_distance_m > 0.0)) fail("reference_distance_m", "must be > 0 m");
   if (!(std::isfinite(min_distance_m) && min_distance_m > 0.0 && min_distance_m <= 10.0))
     fail("min_distance_m", "must be in (0, 10] m");
   if (!(std::isfinite(radius_m) && radius_m > 0.0)) fail("radius_m", "must be > 0 m");
   if (!(max_memory_bytes > 0.0)) fail("max_memory_bytes", "must be > 0");
   prior.validate();
+}
+
+double LocateOptions::evidence_weight() const {
+  if (weight > 0.0) return weight;
+  if (correlation_m <= 0.0 || bin_m <= 0.0) return 1.0;
+  return std::tanh(bin_m / (2.0 * correlation_m));
 }
 
 std::vector<Bin> bin_readings(const std::vector<PathReading>& readings, double bin_m) {
@@ -340,52 +346,7 @@ Posterior Belief::posterior(double weight) {
   return posterior_at(weight);
 }
 
-double Belief::residual_lag1(std::size_t c, std::size_t h, double weight) const {
-  Eigen::Vector4d m;
-  log_evidence(c, h, weight, &m, nullptr, nullptr, nullptr);
-  const Vec2 centre(cell_x_[c], cell_y_[c]);
-  const double z = reference_z_m_ + options_.heights_m[h];
-  const double dmin = options_.min_distance_m, d0 = options_.reference_distance_m;
-  // Residuals of the bins in path order under the law's posterior mean at (c, h), in the basis x'.
-  std::vector<double> r;
-  r.reserve(history_.size());
-  for (const Bin& b : history_) {
-    const Vec2 offset = b.position.head<2>() - centre;
-    const double dh = std::max(offset.norm(), dmin);
-    const double d = std::max(std::hypot(offset.norm(), z - b.position.z()), dmin);
-    const double u = -10.0 * std::log10(d / d0), a = 10.0 * std::log10(dh / d0);
-    const double w = walls_.empty() ? 0.0 : -0.5 * walls_.half_walls_brute_force(b.position.head<2>(), centre);
-    r.push_back(b.rssi_dbm - (m[0] + m[1] * u + m[2] * w + m[3] * a));
-  }
-  double mean = 0.0;
-  for (double v : r) mean += v;
-  mean /= static_cast<double>(r.size());
-  double num = 0.0, den = 0.0;
-  for (std::size_t k = 0; k < r.size(); ++k) {
-    den += (r[k] - mean) * (r[k] - mean);
-    if (k > 0) num += (r[k] - mean) * (r[k - 1] - mean);
-  }
-  const double rho = den > 0.0 ? num / den : 0.0;
-  // The lag-1 estimate is biased low by about (1 + 4 rho) / N (Marriott & Pope 1954).
-  return rho + (1.0 + 4.0 * rho) / static_cast<double>(r.size());
-}
-
-Posterior Belief::posterior() {
-  flush();
-  if (options_.weight > 0.0) return posterior(options_.weight);
-  // w from the drive: two rounds of (MAP hypothesis -> its residuals' lag-1 correlation rho -> w -> posterior).
-  double weight = 1.0;
-  Posterior p = posterior(weight);
-  if (history_.size() < kMinBinsForWeight) return p;
-  for (int round = 0; round < 2; ++round) {
-    const auto k = static_cast<std::size_t>(std::max_element(p.probability.begin(), p.probability.end()) - p.probability.begin());
-    const double rho = std::clamp(residual_lag1(k % grid_.size(), k / grid_.size(), weight), 0.0, kMaxLag1);
-    weight = (1.0 - rho) / (1.0 + rho);
-    p = posterior(weight);
-    p.residual_lag1 = rho;
-  }
-  return p;
-}
+Posterior Belief::posterior() { return posterior(options_.evidence_weight()); }
 
 RadioEstimate Belief::radio_estimate(const world::CellIndex& cell, std::size_t height) {
   flush();

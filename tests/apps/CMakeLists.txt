@@ -8,6 +8,10 @@ add_test(NAME cli.one_world COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/one_world_t
 add_test(NAME cli.calibrate COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/calibrate_test.sh $<TARGET_FILE:rftaxis_cli>
                                      ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/calibrate_out)
 set_tests_properties(cli.calibrate PROPERTIES TIMEOUT 300)
+# Issue 23: rftaxis locate (the Kolakowski drive, the honesty check, bad input).
+add_test(NAME cli.locate COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/locate_test.sh $<TARGET_FILE:rftaxis_cli>
+                                  ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/locate_out)
+set_tests_properties(cli.locate PROPERTIES TIMEOUT 300)
 # Issue 16: rftaxis sweep (resume after SIGKILL, torn lines, bad specs, simulate's episodes).
 add_test(NAME cli.sweep COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sweep_test.sh $<TARGET_FILE:rftaxis_cli>
                                  ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/sweep_out)

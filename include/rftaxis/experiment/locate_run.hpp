@@ -5,10 +5,15 @@
 // What the belief is given, and only that (docs/ARCHITECTURE.md, "What the robot knows"): the readings,
 // the robot's own position estimate for each, the floor plan's geometry (bounds, walls, map), the
 // robot's priors. Never a node's position, a path-loss parameter, a wall's loss or the field.
+#include <array>
 #include <cstdint>
+#include <filesystem>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include "rftaxis/core/vec.hpp"
 #include "rftaxis/experiment/scenario.hpp"
@@ -77,6 +82,32 @@ struct NodeLocation {
 NodeLocation locate_node(const std::string& name, const std::vector<locate::PathReading>& readings, double reference_z_m,
                          const LocateFloor& floor, const locate::LocateOptions& options,
                          const std::optional<Vec2>& truth = std::nullopt, double curve_step_m = 0.0);
+
+/// `rftaxis locate SURVEY`: every chosen node of a recorded drive located over a floor.
+struct LocateRequest {
+  std::filesystem::path survey;
+  std::optional<Scenario> scenario;            ///< the floor plan (bounds, walls, map); never its nodes
+  std::optional<std::array<double, 4>> bounds; ///< x0, y0, x1, y1 [m]: overrides the scenario's
+  double margin_m = 3.0;                       ///< no scenario, no bounds: the drive's extent + this
+  std::vector<std::string> nodes;              ///< empty: every node of the survey
+  std::optional<std::filesystem::path> truth;  ///< node,x_m,y_m[,z_m]: scoring only
+  locate::LocateOptions options;
+  double curve_step_m = 2.0;
+};
+/// The fewest readings a node may have.
+inline constexpr std::size_t kMinLocateReadings = 10;
+struct LocateReport {
+  LocateFloor floor;
+  std::vector<DriveReadings> drives;  ///< the chosen nodes' readings
+  std::vector<NodeLocation> nodes;    ///< one per drive
+  std::map<std::string, Vec3> truth;  ///< given positions
+  nlohmann::json json;                ///< locate.json
+};
+/// Errors are ConfigError naming the file, flag or key: a node without readings (--node), a node with too
+/// few (the survey's line), a grid over the memory limit (grid_m), a map that does not cover the bounds.
+LocateReport run_locate(const LocateRequest& request);
+/// One node's JSON object of locate.json.
+nlohmann::json locate_json(const NodeLocation& node, const locate::LocateOptions& options, const std::optional<Vec3>& truth);
 
 /// A drive simulated in episode `index` of a scenario's worlds: a random walk of path_m through the floor
 /// plan from the robot's start (a new heading every 2-6 m and at every contact), a packet from the sought

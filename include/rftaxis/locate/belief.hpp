@@ -37,13 +37,15 @@ struct LocateOptions {
   /// One bin per this much path travelled [m]: the readings of a bin are averaged into one observation
   /// (shadowing is correlated over metres: consecutive readings are not independent evidence).
   double bin_m = 1.0;
-  /// w in (0, 1]: each bin's likelihood is raised to w (a tempered, or generalised, posterior: Grunwald
-  /// 2012; Bissiri, Holmes & Walker 2016). Bins along a path are not independent (shadowing is correlated
-  /// over metres) and the law is only a model of a building, so w = 1 is overconfident.
-  /// 0 (the default): from the drive. At the MAP hypothesis, the bins' residuals in path order have a lag-1
-  /// correlation rho (bias-corrected: Marriott & Pope 1954); an AR(1) residual makes N bins worth
-  /// N (1 - rho) / (1 + rho) independent ones (the effective sample size of a mean), so
-  /// w = (1 - rho) / (1 + rho). Two rounds (MAP -> rho -> w -> posterior). Fewer than 10 bins: w = 1.
+  /// The shadowing correlation distance d_c the robot assumes [m] (indoors 1-5 m: Gudmundson 1991; the
+  /// Kolakowski flat's fit 3.4 m; chosen on the tuning worlds of docs/locate.md). Bins along a path are
+  /// not independent evidence: with an exponentially correlated (AR(1)) residual, rho = exp(-bin_m / d_c)
+  /// between neighbours, N bins are worth N (1 - rho) / (1 + rho) = N tanh(bin_m / (2 d_c)) independent
+  /// ones (the effective sample size of a mean), so each bin's likelihood is raised to
+  /// w = tanh(bin_m / (2 d_c)): a tempered (generalised) posterior (Bissiri, Holmes & Walker 2016).
+  /// 0: every bin counts fully.
+  double correlation_m = 3.0;
+  /// A fixed w in (0, 1] instead (0: from correlation_m).
   double weight = 0.0;
   double reference_distance_m = 1.0;  ///< d0 [m]
   double min_distance_m = 0.1;        ///< d_min: 3-D and horizontal distances are clamped below at it [m]
@@ -54,6 +56,8 @@ struct LocateOptions {
   RadioPrior prior;
   /// Throws ConfigError("locate.KEY": reason) for a value out of range.
   void validate() const;
+  /// w: what one bin counts for in the likelihood, in (0, 1].
+  double evidence_weight() const;
 };
 
 /// One observation: the mean of the readings of one path bin.
@@ -89,7 +93,6 @@ struct Posterior {
   std::vector<double> height_probability;  ///< p(h | y)
   std::size_t bins = 0, readings = 0;
   double evidence_weight = 1.0;  ///< w: what one bin counted for
-  double residual_lag1 = 0.0;    ///< rho behind w (0: w was given)
 
   Vec3 mean_m() const;  ///< posterior mean (x, y, z = reference_z + height)
   Vec3 map_m() const;   ///< the most probable (cell, height)
@@ -130,7 +133,7 @@ class Belief {
   void flush();
   /// The posterior (flushes first) with the likelihood raised to `weight` in (0, 1].
   Posterior posterior(double weight);
-  /// The posterior at options.weight (0: w from the residuals, see LocateOptions::weight).
+  /// The posterior at options.evidence_weight().
   Posterior posterior();
   /// The radio law's posterior at one hypothesis (flushes first).
   RadioEstimate radio_estimate(const world::CellIndex& cell, std::size_t height);
@@ -147,8 +150,6 @@ class Belief {
   double log_evidence(std::size_t cell, std::size_t height, double weight, Eigen::Vector4d* mean,
                       Eigen::Matrix4d* precision, double* a_n, double* b_n) const;
   Posterior posterior_at(double weight) const;
-  // The bias-corrected lag-1 autocorrelation of the bins' residuals (path order) at hypothesis (cell, height).
-  double residual_lag1(std::size_t cell, std::size_t height, double weight) const;
   world::GridGeometry grid_;
   WallCounter walls_;
   double reference_z_m_ = 0.0;
