@@ -4,6 +4,7 @@
 // BM_BinNoWalls (the statistics alone) in the same run (docs/performance.md, "The belief").
 #include <benchmark/benchmark.h>
 
+#include <memory>
 #include <vector>
 
 #include "rftaxis/core/rng.hpp"
@@ -58,15 +59,22 @@ std::vector<locate::Bin> drive(std::size_t n) {
   return bins;
 }
 
+// A drive of 256 bins (a 256 m drive at 1 m per bin), then a fresh belief: the design effect's sum costs
+// O(bins so far) per bin, so an endless belief would time a drive no robot makes.
 void run_bins(benchmark::State& state, const std::vector<locate::WallSegment>& walls) {
   const auto bins = drive(256);
   std::size_t k = 0;
-  locate::Belief belief(flat_grid(), walls, 0.0, flat_options());
+  auto belief = std::make_unique<locate::Belief>(flat_grid(), walls, 0.0, flat_options());
   for (auto _ : state) {
-    belief.add(bins[k++ % bins.size()]);
-    if (k % 32 == 0) belief.flush();  // add() folds every 32 bins itself; flush here to time whole batches
+    belief->add(bins[k++ % bins.size()]);
+    if (k % 32 == 0) belief->flush();  // add() folds every 32 bins itself; flush here to time whole batches
+    if (k % bins.size() == 0) {
+      state.PauseTiming();
+      belief = std::make_unique<locate::Belief>(flat_grid(), walls, 0.0, flat_options());
+      state.ResumeTiming();
+    }
   }
-  belief.flush();
+  belief->flush();
   state.SetItemsProcessed(state.iterations());
   state.counters["walls"] = static_cast<double>(walls.size());
   state.counters["hypotheses"] = static_cast<double>(flat_grid().size() * flat_options().heights_m.size());

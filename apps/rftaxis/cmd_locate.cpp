@@ -294,10 +294,10 @@ void add_locate_command(CLI::App& app, int& exit_code) {
       ->capture_default_str();
   sub->add_option("--bin", o->locate.bin_m, "Path length per bin of readings [m] (0: every reading its own)")->capture_default_str();
   sub->add_option("--correlation", o->locate.correlation_m,
-                  "The shadowing correlation distance the robot assumes [m]: each bin counts w = tanh(bin / (2 correlation)) (0: 1)")
+                  "The shadowing correlation distance the robot assumes [m]: the bins count N_eff = N^2 / sum exp(-d_ij / correlation) (0: N)")
       ->capture_default_str();
   sub->add_option("--weight", o->locate.weight,
-                  "A fixed weight w in (0, 1] of each bin's likelihood (0: w = tanh(bin / (2 correlation)))")
+                  "A fixed weight w in (0, 1] of each bin's likelihood (0: N_eff / N from --correlation)")
       ->capture_default_str();
   sub->add_option("--radius", o->locate.radius_m, "Report P(node within this radius of the estimate) [m]")->capture_default_str();
   sub->add_option("--curve-step", o->curve_step_m, "Error and 90 % radius every this many metres of the drive (0: no curve)")

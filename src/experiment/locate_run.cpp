@@ -137,12 +137,14 @@ NodeLocation locate_node(const std::string& name, const std::vector<locate::Path
     if (truth) cp.error_m = (p.mean_m().head<2>() - *truth).norm(), cp.inside_90 = p.inside(r90, *truth);
     out.curve.push_back(cp);
   };
+  std::size_t added = 0;
   for (const locate::Bin& b : bins) {
-    if (curve_step_m > 0.0 && b.path_m >= next_curve && belief.bins() > 0) {
+    if (curve_step_m > 0.0 && b.path_m >= next_curve && added > 0) {
       curve_point(b.path_m);
       while (next_curve <= b.path_m) next_curve += curve_step_m;
     }
     belief.add(b);
+    ++added;
   }
   out.posterior = belief.posterior();
   const locate::Posterior& p = out.posterior;
@@ -372,7 +374,6 @@ LocateReport run_locate(const LocateRequest& q) {
               {"heights_m", q.options.heights_m},
               {"bin_m", q.options.bin_m},
               {"correlation_m", q.options.correlation_m},
-              {"evidence_weight", q.options.evidence_weight()},
               {"nodes", nodes}};
   return out;
 }

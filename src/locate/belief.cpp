@@ -155,12 +155,6 @@ void LocateOptions::validate() const {
   prior.validate();
 }
 
-double LocateOptions::evidence_weight() const {
-  if (weight > 0.0) return weight;
-  if (correlation_m <= 0.0 || bin_m <= 0.0) return 1.0;
-  return std::tanh(bin_m / (2.0 * correlation_m));
-}
-
 std::vector<Bin> bin_readings(const std::vector<PathReading>& readings, double bin_m) {
   std::vector<Bin> bins;
   long long current = -1;
@@ -250,7 +244,16 @@ void Belief::flush() {
     n_ += 1.0, sy_ += b.rssi_dbm, syy_ += b.rssi_dbm * b.rssi_dbm;
     ++bins_, readings_ += b.readings;
   }
-  history_.insert(history_.end(), queue_.begin(), queue_.end());
+  // The design effect's double sum, one new bin at a time: sum_ij exp(-|x_i - x_j| / d_c).
+  const double dc = options_.correlation_m;
+  for (const Bin& b : queue_) {
+    if (dc > 0.0) {
+      double row = 0.0;
+      for (const Bin& old : history_) row += std::exp(-(old.position.head<2>() - b.position.head<2>()).norm() / dc);
+      correlation_sum_ += 1.0 + 2.0 * row;
+    }
+    history_.push_back(b);
+  }
   queue_.clear();
   queue_walls_.clear();
 }
@@ -346,7 +349,16 @@ Posterior Belief::posterior(double weight) {
   return posterior_at(weight);
 }
 
-Posterior Belief::posterior() { return posterior(options_.evidence_weight()); }
+double Belief::evidence_weight() const {
+  if (options_.weight > 0.0) return options_.weight;
+  if (options_.correlation_m <= 0.0 || bins_ == 0) return 1.0;
+  return static_cast<double>(bins_) / correlation_sum_;
+}
+
+Posterior Belief::posterior() {
+  flush();
+  return posterior(evidence_weight());
+}
 
 RadioEstimate Belief::radio_estimate(const world::CellIndex& cell, std::size_t height) {
   flush();

@@ -95,7 +95,7 @@ double brute_force_log_evidence(const std::vector<Obs>& obs, const RadioPrior& p
 
 // weight 1: the plain likelihood; below, the one tempered by w (LocateOptions::weight),
 // prod_i N(y_i | x_i theta, sigma^2)^w, integrated the same way.
-void check_exactness(double weight) {
+void check_exactness(double fixed_weight, double correlation_m) {
   world::GridGeometry grid;
   grid.origin_m = Vec2(1.0, 1.0);
   grid.resolution_m = 0.5;
@@ -104,7 +104,8 @@ void check_exactness(double weight) {
   LocateOptions options;
   options.heights_m = {0.0, 1.2};
   options.prior.noise_dof = 5.0;
-  options.weight = weight;
+  options.weight = fixed_weight;
+  options.correlation_m = correlation_m;
   const double reference_z = 0.3;
   Belief belief(grid, walls, reference_z, options);
   Rng rng(11);
@@ -117,7 +118,12 @@ void check_exactness(double weight) {
     belief.add(b);
   }
   const Posterior post = belief.posterior();
-  EXPECT_EQ(post.evidence_weight, weight);
+  // w: the fixed one, or N / sum_ij exp(-d_ij / d_c) by its definition (the design effect).
+  double sum = 0.0;
+  for (const Bin& a : bins)
+    for (const Bin& b : bins) sum += std::exp(-(a.position - b.position).head<2>().norm() / correlation_m);
+  const double weight = fixed_weight > 0.0 ? fixed_weight : static_cast<double>(bins.size()) / sum;
+  EXPECT_NEAR(post.evidence_weight, weight, 1e-12);
   std::vector<double> brute(post.log_evidence.size());
   radio::Wall wall;
   wall.from = walls[0].from, wall.to = walls[0].to;
@@ -151,8 +157,9 @@ void check_exactness(double weight) {
             1.1 * *std::min_element(post.probability.begin(), post.probability.end()));
 }
 
-TEST(LocateExactness, EvidenceEqualsBruteForceIntegrationOverTheLawAndTheNoise) { check_exactness(1.0); }
-TEST(LocateExactness, TemperedEvidenceEqualsBruteForceIntegration) { check_exactness(0.25); }
+TEST(LocateExactness, EvidenceEqualsBruteForceIntegrationOverTheLawAndTheNoise) { check_exactness(1.0, 3.0); }
+TEST(LocateExactness, TemperedEvidenceEqualsBruteForceIntegration) { check_exactness(0.25, 3.0); }
+TEST(LocateExactness, DesignEffectWeightedEvidenceEqualsBruteForceIntegration) { check_exactness(0.0, 1.5); }
 
 }  // namespace
 }  // namespace rftaxis::locate

@@ -38,13 +38,13 @@ struct LocateOptions {
   /// (shadowing is correlated over metres: consecutive readings are not independent evidence).
   double bin_m = 1.0;
   /// The shadowing correlation distance d_c the robot assumes [m] (indoors 1-5 m: Gudmundson 1991; the
-  /// Kolakowski flat's fit 3.4 m; chosen on the tuning worlds of docs/locate.md). Bins along a path are
-  /// not independent evidence: with an exponentially correlated (AR(1)) residual, rho = exp(-bin_m / d_c)
-  /// between neighbours, N bins are worth N (1 - rho) / (1 + rho) = N tanh(bin_m / (2 d_c)) independent
-  /// ones (the effective sample size of a mean), so each bin's likelihood is raised to
-  /// w = tanh(bin_m / (2 d_c)): a tempered (generalised) posterior (Bissiri, Holmes & Walker 2016).
-  /// 0: every bin counts fully.
-  double correlation_m = 3.0;
+  /// Kolakowski flat's fit 3.4 m; chosen on the tuning worlds of docs/locate.md). Bins close together are
+  /// not independent evidence, and a place passed twice is not learnt twice: with exponentially
+  /// correlated residuals the N bins are worth N_eff = N^2 / sum_ij exp(-|x_i - x_j| / d_c) independent
+  /// ones (the design effect of a mean; along a straight path N_eff -> N tanh(bin_m / (2 d_c)), the AR(1)
+  /// effective sample size), so each bin's likelihood is raised to w = N_eff / N: a tempered
+  /// (generalised) posterior (Bissiri, Holmes & Walker 2016). 0: every bin counts fully.
+  double correlation_m = 0.5;
   /// A fixed w in (0, 1] instead (0: from correlation_m).
   double weight = 0.0;
   double reference_distance_m = 1.0;  ///< d0 [m]
@@ -56,8 +56,6 @@ struct LocateOptions {
   RadioPrior prior;
   /// Throws ConfigError("locate.KEY": reason) for a value out of range.
   void validate() const;
-  /// w: what one bin counts for in the likelihood, in (0, 1].
-  double evidence_weight() const;
 };
 
 /// One observation: the mean of the readings of one path bin.
@@ -133,8 +131,10 @@ class Belief {
   void flush();
   /// The posterior (flushes first) with the likelihood raised to `weight` in (0, 1].
   Posterior posterior(double weight);
-  /// The posterior at options.evidence_weight().
+  /// The posterior at evidence_weight().
   Posterior posterior();
+  /// w: options.weight when set, else N_eff / N of the bins so far (LocateOptions::correlation_m).
+  double evidence_weight() const;
   /// The radio law's posterior at one hypothesis (flushes first).
   RadioEstimate radio_estimate(const world::CellIndex& cell, std::size_t height);
 
@@ -164,6 +164,7 @@ class Belief {
   std::vector<double> sw_, sa_, sww_, swa_, saa_, swy_, say_;
   std::vector<double> su_, suu_, suw_, sua_, suy_;
   double n_ = 0.0, sy_ = 0.0, syy_ = 0.0;
+  double correlation_sum_ = 0.0;  // sum_ij exp(-|x_i - x_j| / d_c) over the bins folded in
   double last_weight_ = 1.0;      // the weight of the last posterior
   std::vector<Bin> history_;      // every bin folded in, in path order
   // Queued bins and their wall counts (half walls, one grid per bin).
