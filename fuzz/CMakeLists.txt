@@ -39,7 +39,7 @@ rftaxis_warnings(survey_fuzz)
 # reader, path order, binning, the belief and its posterior compiled in.
 add_executable(locate_fuzz locate_fuzz.cpp ${_io}/survey_csv.cpp ${PROJECT_SOURCE_DIR}/src/calibrate/survey.cpp
   ${PROJECT_SOURCE_DIR}/src/locate/belief.cpp ${PROJECT_SOURCE_DIR}/src/locate/wall_counts.cpp
-  ${PROJECT_SOURCE_DIR}/src/radio/walls.cpp ${PROJECT_SOURCE_DIR}/src/core/error.cpp)
+  ${PROJECT_SOURCE_DIR}/src/radio/walls.cpp ${PROJECT_SOURCE_DIR}/src/world/grid.cpp ${PROJECT_SOURCE_DIR}/src/core/error.cpp)
 target_include_directories(locate_fuzz PRIVATE ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(locate_fuzz PRIVATE Eigen3::Eigen)
 target_compile_options(locate_fuzz PRIVATE -g -O1 -fno-omit-frame-pointer

@@ -174,7 +174,12 @@ SimulatedDrive simulate_drive(const Scenario& scenario, std::uint64_t index, dou
       Rng rng(episode_stream_seed(s.seed, index, Stream::kChannel));
       const Vec3 lo = s.world.bounds_min, hi = s.world.bounds_max;
       n.position = Vec3(rng.uniform(lo.x(), hi.x()), rng.uniform(lo.y(), hi.y()), 0.0);
-      n.height_m = draw.max_height_m * rng.uniform();
+      const double height = draw.max_height_m * rng.uniform();
+      // 2-D: a height above the robot's antenna plane; 3-D: the node's own z above the floor.
+      if (s.world.dimensions == 3)
+        n.position.z() = std::min(lo.z() + height, hi.z()), n.height_m = 0.0;
+      else
+        n.height_m = height;
       n.antenna.exponent = draw.max_pattern_exponent * rng.uniform();
     }
   }
