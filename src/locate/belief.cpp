@@ -16,7 +16,8 @@
 namespace rftaxis::locate {
 namespace {
 
-constexpr std::size_t kTileCells = 64;   // cells folded together (their statistics stay in L1/L2)
+constexpr std::size_t kTileCells = 64;
+constexpr double kSnapHeightTolerance_m = 1e-9;  // a receiver this close to the antenna plane is in it   // cells folded together (their statistics stay in L1/L2)
 constexpr std::size_t kQueueBins = 32;    // bins queued before add() folds them in
 constexpr double kTenOverLn10 = 4.34294481903251827651;
 
@@ -124,6 +125,88 @@ RFTAXIS_SIMD_CLONES void fold_tile(const TileInput& in, const TileStats& st, dou
   }
 }
 
+// The same sums for a receiver snapped to a cell centre: a and u read from the translation-invariant
+// kernels (Belief's kernel_a_, kernel_u_) instead of computed, so no log is taken per hypothesis.
+struct KernelInput {
+  std::size_t cells;
+  double rssi;
+  const std::uint16_t* half_walls;
+  const double* a;             // kernel_a_ at this tile's first cell's offset, then contiguous
+  const double* const* u;      // per height: kernel_u_[h] at the same offset
+  std::size_t n_heights;
+  std::size_t layer;
+};
+
+RFTAXIS_SIMD_CLONES void fold_tile_kernel(const KernelInput& in, const TileStats& st, double* __restrict w_out) {
+  const std::size_t n = in.cells;
+  const double y = in.rssi;
+  const std::uint16_t* __restrict half_walls = in.half_walls;
+  const double* __restrict a_in = in.a;
+  for (std::size_t i = 0; i < n; ++i) w_out[i] = -0.5 * static_cast<double>(half_walls[i]);
+  using simd::Lanes4;
+  Lanes4 yv;
+  simd::splat4(yv, y);
+  double* __restrict sw = st.sw;
+  double* __restrict sa = st.sa;
+  double* __restrict sww = st.sww;
+  double* __restrict swa = st.swa;
+  double* __restrict saa = st.saa;
+  double* __restrict swy = st.swy;
+  double* __restrict say = st.say;
+  std::size_t i = 0;
+  for (; i + 4 <= n; i += 4) {
+    Lanes4 w, a, acc;
+    simd::load4(w, w_out + i);
+    simd::load4(a, a_in + i);
+    const auto add = [&](double* p, const Lanes4& v) {
+      simd::load4(acc, p + i);
+      acc += v;
+      simd::store4(p + i, acc);
+    };
+    add(sw, w);
+    add(sa, a);
+    add(sww, w * w);
+    add(swa, w * a);
+    add(saa, a * a);
+    add(swy, w * yv);
+    add(say, a * yv);
+  }
+  for (; i < n; ++i) {
+    const double w = w_out[i], a = a_in[i];
+    sw[i] += w, sa[i] += a, sww[i] += w * w, swa[i] += w * a, saa[i] += a * a, swy[i] += w * y, say[i] += a * y;
+  }
+  for (std::size_t h = 0; h < in.n_heights; ++h) {
+    const std::size_t off = h * in.layer;
+    const double* __restrict u_in = in.u[h];
+    double* __restrict su = st.su + off;
+    double* __restrict suu = st.suu + off;
+    double* __restrict suw = st.suw + off;
+    double* __restrict sua = st.sua + off;
+    double* __restrict suy = st.suy + off;
+    std::size_t c = 0;
+    for (; c + 4 <= n; c += 4) {
+      Lanes4 u, w, a, acc;
+      simd::load4(u, u_in + c);
+      simd::load4(w, w_out + c);
+      simd::load4(a, a_in + c);
+      const auto add = [&](double* p, const Lanes4& v) {
+        simd::load4(acc, p + c);
+        acc += v;
+        simd::store4(p + c, acc);
+      };
+      add(su, u);
+      add(suu, u * u);
+      add(suw, u * w);
+      add(sua, u * a);
+      add(suy, u * yv);
+    }
+    for (; c < n; ++c) {
+      const double u = u_in[c];
+      su[c] += u, suu[c] += u * u, suw[c] += u * w_out[c], sua[c] += u * a_in[c], suy[c] += u * y;
+    }
+  }
+}
+
 }  // namespace
 
 void RadioPrior::validate() const {
@@ -182,8 +265,10 @@ double belief_memory_bytes(const world::GridGeometry& grid, std::size_t heights)
   const double cells = static_cast<double>(grid.size());
   // statistics (7 per cell, 5 per cell and height), the posterior (2 per cell and height, 1 per cell),
   // the queued bins' wall counts
+  // + the kernels of snapped receivers: (2 nx - 1) (2 ny - 1) values for a and for each height's u
+  const double kernel = (2.0 * grid.width - 1.0) * (2.0 * grid.height - 1.0) * (1.0 + static_cast<double>(heights));
   return cells * 8.0 * (7.0 + 5.0 * static_cast<double>(heights) + 2.0 * static_cast<double>(heights) + 1.0) +
-         cells * 2.0 * static_cast<double>(kQueueBins);
+         cells * 2.0 * static_cast<double>(kQueueBins) + 8.0 * kernel;
 }
 
 Belief::Belief(world::GridGeometry grid, std::vector<WallSegment> walls, double reference_z_m, LocateOptions options)
@@ -219,27 +304,63 @@ Belief::Belief(world::GridGeometry grid, std::vector<WallSegment> walls, double 
       const Vec2 c = grid_.centre_of({ix, iy});
       cell_x_[grid_.linear({ix, iy})] = c.x(), cell_y_[grid_.linear({ix, iy})] = c.y();
     }
+  if (options_.snap_receivers) build_kernels();
   for (auto* v : {&sw_, &sa_, &sww_, &swa_, &saa_, &swy_, &say_}) v->assign(cells, 0.0);
   for (auto* v : {&su_, &suu_, &suw_, &sua_, &suy_}) v->assign(layers, 0.0);
   queue_.reserve(kQueueBins);
 }
 
-void Belief::add(const Bin& bin) {
+void Belief::build_kernels() {
+  const int kw = 2 * grid_.width - 1, kh = 2 * grid_.height - 1;
+  const double res = grid_.resolution_m, log_d0_db = 10.0 * std::log10(options_.reference_distance_m);
+  const double min_d2 = options_.min_distance_m * options_.min_distance_m;
+  const std::size_t size = static_cast<std::size_t>(kw) * static_cast<std::size_t>(kh);
+  kernel_a_.resize(size);
+  kernel_u_.assign(options_.heights_m.size(), std::vector<double>(size));
+  for (int oy = 0; oy < kh; ++oy)
+    for (int ox = 0; ox < kw; ++ox) {
+      const double dx = res * (ox - (grid_.width - 1)), dy = res * (oy - (grid_.height - 1));
+      const double d2 = dx * dx + dy * dy;
+      const std::size_t k = static_cast<std::size_t>(oy) * static_cast<std::size_t>(kw) + static_cast<std::size_t>(ox);
+      // The formulas of fold_tile, for a receiver at a cell centre in the antenna plane (dz = h).
+      kernel_a_[k] = 0.5 * kTenOverLn10 * radio::fast_ln(d2 > min_d2 ? d2 : min_d2) - log_d0_db;
+      for (std::size_t h = 0; h < options_.heights_m.size(); ++h) {
+        const double d2h = d2 + options_.heights_m[h] * options_.heights_m[h];
+        kernel_u_[h][k] = log_d0_db - 0.5 * kTenOverLn10 * radio::fast_ln(d2h > min_d2 ? d2h : min_d2);
+      }
+    }
+}
+
+void Belief::add(const Bin& input) {
   if (queue_.size() == kQueueBins) flush();
   const std::size_t cells = grid_.size();
+  Bin bin = input;
+  world::CellIndex at{-1, -1};
+  if (options_.snap_receivers) {
+    const world::CellIndex c = grid_.cell_of(bin.position.head<2>());
+    if (grid_.contains(c) && std::abs(bin.position.z() - reference_z_m_) <= kSnapHeightTolerance_m) {
+      const Vec2 centre = grid_.centre_of(c);
+      bin.position = Vec3(centre.x(), centre.y(), reference_z_m_);
+      at = c;
+    }
+  }
   queue_.push_back(bin);
+  queue_cells_.push_back(at);
   queue_walls_.resize(queue_.size() * cells);
   std::span<std::uint16_t> w(queue_walls_.data() + (queue_.size() - 1) * cells, cells);
   if (walls_.empty())
     std::fill(w.begin(), w.end(), std::uint16_t{0});
   else
-    walls_.half_walls_from(bin.position.head<2>(), w);
+    walls_.half_walls_from(input.position.head<2>(), w);  // from where it was: a snapped receiver would sit on map lines
 }
 
 void Belief::flush() {
   if (queue_.empty()) return;
-  const std::size_t cells = grid_.size();
-  for (std::size_t c0 = 0; c0 < cells; c0 += kTileCells) fold(c0, std::min(cells, c0 + kTileCells));
+  // Tiles are pieces of one grid row (the kernels' offsets are contiguous along a row).
+  const auto width = static_cast<std::size_t>(grid_.width);
+  for (std::size_t iy = 0; iy < static_cast<std::size_t>(grid_.height); ++iy)
+    for (std::size_t ix = 0; ix < width; ix += kTileCells)
+      fold(iy * width + ix, iy * width + std::min(width, ix + kTileCells));
   for (const Bin& b : queue_) {
     n_ += 1.0, sy_ += b.rssi_dbm, syy_ += b.rssi_dbm * b.rssi_dbm;
     ++bins_, readings_ += b.readings;
@@ -255,6 +376,7 @@ void Belief::flush() {
     history_.push_back(b);
   }
   queue_.clear();
+  queue_cells_.clear();
   queue_walls_.clear();
 }
 
@@ -264,8 +386,23 @@ void Belief::fold(std::size_t first, std::size_t last) {
   const TileStats st{sw_.data() + first,  sa_.data() + first,  sww_.data() + first, swa_.data() + first,
                      saa_.data() + first, swy_.data() + first, say_.data() + first, su_.data() + first,
                      suu_.data() + first, suw_.data() + first, sua_.data() + first, suy_.data() + first};
+  const auto width = static_cast<std::size_t>(grid_.width);
+  const std::size_t row = first / width, col = first % width;
+  const std::size_t kw = 2 * width - 1;
+  const double* u_rows[64];
   for (std::size_t b = 0; b < queue_.size(); ++b) {
     const Bin& bin = queue_[b];
+    const world::CellIndex at = queue_cells_[b];
+    if (at.x >= 0) {
+      // Kernel offset of this tile's first cell from the receiver's cell.
+      const std::size_t k0 = (row + static_cast<std::size_t>(grid_.height - 1) - static_cast<std::size_t>(at.y)) * kw +
+                             (col + width - 1 - static_cast<std::size_t>(at.x));
+      for (std::size_t h = 0; h < options_.heights_m.size(); ++h) u_rows[h] = kernel_u_[h].data() + k0;
+      const KernelInput kin{last - first, bin.rssi_dbm, queue_walls_.data() + b * cells + first, kernel_a_.data() + k0,
+                            u_rows, options_.heights_m.size(), cells};
+      fold_tile_kernel(kin, st, w);
+      continue;
+    }
     const TileInput in{last - first,
                        cell_x_.data() + first,
                        cell_y_.data() + first,

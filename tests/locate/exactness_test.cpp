@@ -95,7 +95,7 @@ double brute_force_log_evidence(const std::vector<Obs>& obs, const RadioPrior& p
 
 // weight 1: the plain likelihood; below, the one tempered by w (LocateOptions::weight),
 // prod_i N(y_i | x_i theta, sigma^2)^w, integrated the same way.
-void check_exactness(double fixed_weight, double correlation_m) {
+void check_exactness(double fixed_weight, double correlation_m, bool snapped = false) {
   world::GridGeometry grid;
   grid.origin_m = Vec2(1.0, 1.0);
   grid.resolution_m = 0.5;
@@ -106,16 +106,26 @@ void check_exactness(double fixed_weight, double correlation_m) {
   options.prior.noise_dof = 5.0;
   options.weight = fixed_weight;
   options.correlation_m = correlation_m;
+  options.snap_receivers = snapped;
   const double reference_z = 0.3;
   Belief belief(grid, walls, reference_z, options);
   Rng rng(11);
   std::vector<Bin> bins;
+  std::vector<Vec3> walls_from;
   for (int i = 0; i < 6; ++i) {
     Bin b;
     b.position = Vec3(-1.0 + 5.0 * rng.uniform(), -1.0 + 5.0 * rng.uniform(), reference_z + 0.2 * (rng.uniform() - 0.5));
+    if (snapped && i % 2 == 0) {
+      // In the grid and in the antenna plane: the belief takes it at its cell's centre, and so does the
+      // brute force below.
+      b.position = Vec3(1.0 + 1.0 * rng.uniform(), 1.0 + 1.0 * rng.uniform(), reference_z);
+    }
     b.rssi_dbm = -55.0 + 10.0 * rng.uniform();
-    bins.push_back(b);
     belief.add(b);
+    walls_from.push_back(b.position);  // the wall counts are from where the receiver was
+    const world::CellIndex c = grid.cell_of(b.position.head<2>());
+    if (snapped && grid.contains(c) && b.position.z() == reference_z) b.position.head<2>() = grid.centre_of(c);
+    bins.push_back(b);
   }
   const Posterior post = belief.posterior();
   // w: the fixed one, or N / sum_ij exp(-d_ij / d_c) by its definition (the design effect).
@@ -133,10 +143,11 @@ void check_exactness(double fixed_weight, double correlation_m) {
         const Vec2 c = grid.centre_of({ix, iy});
         const Vec3 node(c.x(), c.y(), reference_z + options.heights_m[h]);
         std::vector<Obs> obs;
-        for (const Bin& b : bins) {
+        for (std::size_t i = 0; i < bins.size(); ++i) {
+          const Bin& b = bins[i];
           const double d = std::max((node - b.position).norm(), options.min_distance_m);
           const double dh = std::max((node - b.position).head<2>().norm(), options.min_distance_m);
-          const double w = radio::crosses(wall, b.position, Vec3(node.x(), node.y(), b.position.z())) ? 1.0 : 0.0;
+          const double w = radio::crosses(wall, walls_from[i], Vec3(node.x(), node.y(), walls_from[i].z())) ? 1.0 : 0.0;
           Obs o;
           o.x << 1.0, -10.0 * std::log10(d), -w, 10.0 * std::log10(dh / d);
           o.y = b.rssi_dbm;
@@ -160,6 +171,7 @@ void check_exactness(double fixed_weight, double correlation_m) {
 TEST(LocateExactness, EvidenceEqualsBruteForceIntegrationOverTheLawAndTheNoise) { check_exactness(1.0, 3.0); }
 TEST(LocateExactness, TemperedEvidenceEqualsBruteForceIntegration) { check_exactness(0.25, 3.0); }
 TEST(LocateExactness, DesignEffectWeightedEvidenceEqualsBruteForceIntegration) { check_exactness(0.0, 1.5); }
+TEST(LocateExactness, SnappedReceiversEqualBruteForceIntegrationAtTheirCellCentres) { check_exactness(0.0, 1.5, true); }
 
 }  // namespace
 }  // namespace rftaxis::locate

@@ -49,6 +49,12 @@ struct LocateOptions {
   double weight = 0.0;
   double reference_distance_m = 1.0;  ///< d0 [m]
   double min_distance_m = 0.1;        ///< d_min: 3-D and horizontal distances are clamped below at it [m]
+  /// Take a bin's receiver at the centre of its grid cell (at most res / sqrt 2 away: 7 cm at 0.1 m, below a
+  /// robot's odometry error) when it lies in the grid and in the antenna plane: the distance terms become
+  /// translation-invariant kernels, computed once, and a bin costs no log per hypothesis. The wall counts
+  /// still come from where the receiver was (cell centres lie on the lines of a map of half the grid's
+  /// cell, where every ray would graze a wall). false: exact.
+  bool snap_receivers = true;
   /// P(node within this radius of the estimate) is reported [m].
   double radius_m = 1.0;
   /// The grid's statistics may not need more than this [bytes] (the error says how much they need).
@@ -125,7 +131,7 @@ class Belief {
   /// plan's walls (empty: none); `reference_z_m` the receiver antenna height the heights are above.
   Belief(world::GridGeometry grid, std::vector<WallSegment> walls, double reference_z_m, LocateOptions options);
 
-  /// Queues one bin (folded in by flush()).
+  /// Queues one bin (folded in by flush()); its receiver snapped to its cell centre (options.snap_receivers).
   void add(const Bin& bin);
   /// Folds the queued bins into the statistics.
   void flush();
@@ -145,6 +151,7 @@ class Belief {
 
  private:
   void fold(std::size_t first_cell, std::size_t last_cell);
+  void build_kernels();
   // log p(y | c, h) under the likelihood tempered by `weight`, less the terms every hypothesis shares
   // (posterior_at adds them); the law's posterior mean (basis x'), precision and a_n, b_n on request.
   double log_evidence(std::size_t cell, std::size_t height, double weight, Eigen::Vector4d* mean,
@@ -169,7 +176,12 @@ class Belief {
   std::vector<Bin> history_;      // every bin folded in, in path order
   // Queued bins and their wall counts (half walls, one grid per bin).
   std::vector<Bin> queue_;
+  std::vector<world::CellIndex> queue_cells_;  // the snapped receiver's cell, or (-1, -1): exact
   std::vector<std::uint16_t> queue_walls_;
+  // Kernels of snapped receivers over cell offsets (2 nx - 1) x (2 ny - 1), row-major from offset
+  // (-(nx - 1), -(ny - 1)): a, and u per height.
+  std::vector<double> kernel_a_;
+  std::vector<std::vector<double>> kernel_u_;
   std::size_t bins_ = 0, readings_ = 0;
 };
 
