@@ -1,7 +1,7 @@
 // The belief's cost (module locate) at the Kolakowski flat's size: 9 x 7 m at 0.1 m (90 x 70 cells) x 6
 // heights. Per bin: the wall counts (shadow rasterisation over the flat map's occupied runs) and the fold
 // into the statistics; per posterior: one 4 x 4 Cholesky per hypothesis. Speeds are read as ratios to
-// BM_BinNoWalls (the statistics alone) in the same run (docs/performance.md, "The belief").
+// BM_BinNoWalls (the statistics alone) and BM_BinFlatWallsExact (receivers not snapped) in the same run (docs/performance.md, "The belief").
 #include <benchmark/benchmark.h>
 
 #include <memory>
@@ -61,16 +61,18 @@ std::vector<locate::Bin> drive(std::size_t n) {
 
 // A drive of 256 bins (a 256 m drive at 1 m per bin), then a fresh belief: the design effect's sum costs
 // O(bins so far) per bin, so an endless belief would time a drive no robot makes.
-void run_bins(benchmark::State& state, const std::vector<locate::WallSegment>& walls) {
+void run_bins(benchmark::State& state, const std::vector<locate::WallSegment>& walls, bool snap = true) {
   const auto bins = drive(256);
   std::size_t k = 0;
-  auto belief = std::make_unique<locate::Belief>(flat_grid(), walls, 0.0, flat_options());
+  locate::LocateOptions options = flat_options();
+  options.snap_receivers = snap;
+  auto belief = std::make_unique<locate::Belief>(flat_grid(), walls, 0.0, options);
   for (auto _ : state) {
     belief->add(bins[k++ % bins.size()]);
     if (k % 32 == 0) belief->flush();  // add() folds every 32 bins itself; flush here to time whole batches
     if (k % bins.size() == 0) {
       state.PauseTiming();
-      belief = std::make_unique<locate::Belief>(flat_grid(), walls, 0.0, flat_options());
+      belief = std::make_unique<locate::Belief>(flat_grid(), walls, 0.0, options);
       state.ResumeTiming();
     }
   }
@@ -82,6 +84,8 @@ void run_bins(benchmark::State& state, const std::vector<locate::WallSegment>& w
 
 void BM_BinNoWalls(benchmark::State& state) { run_bins(state, {}); }
 void BM_BinFlatWalls(benchmark::State& state) { run_bins(state, flat_walls()); }
+// Receivers not snapped (LocateOptions::snap_receivers = false): the distance terms computed per bin.
+void BM_BinFlatWallsExact(benchmark::State& state) { run_bins(state, flat_walls(), false); }
 
 void BM_WallCounts(benchmark::State& state) {
   const locate::WallCounter counter(flat_grid(), flat_walls());
@@ -105,6 +109,7 @@ void BM_Posterior(benchmark::State& state) {
 
 BENCHMARK(BM_BinNoWalls)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_BinFlatWalls)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_BinFlatWallsExact)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_WallCounts)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Posterior)->Unit(benchmark::kMillisecond);
 

@@ -51,98 +51,12 @@ struct TileStats {
   double *su, *suu, *suw, *sua, *suy;
 };
 
-// Every pointer is restrict: the arrays are distinct, and the vectoriser needs to know it (a dozen
-// pointers are more than its run-time alias checks cover).
-RFTAXIS_SIMD_CLONES void fold_tile(const TileInput& in, const TileStats& st, double* __restrict dh2,
-                                   double* __restrict w_out, double* __restrict a_out) {
-  const std::size_t n = in.cells;
-  const double y = in.rssi, min_d2 = in.min_d2, log_d0_db = in.log_d0_db, bx = in.bx, by = in.by;
-  const double* __restrict cx = in.x;
-  const double* __restrict cy = in.y;
-  const std::uint16_t* __restrict half_walls = in.half_walls;
-  double* __restrict sw = st.sw;
-  double* __restrict sa = st.sa;
-  double* __restrict sww = st.sww;
-  double* __restrict swa = st.swa;
-  double* __restrict saa = st.saa;
-  double* __restrict swy = st.swy;
-  double* __restrict say = st.say;
-  // The wall counts first, in a loop of their own (a uint16 -> double conversion beside the double loads
-  // keeps GCC from vectorising the loop below).
-  for (std::size_t i = 0; i < n; ++i) w_out[i] = -0.5 * static_cast<double>(half_walls[i]);
-  for (std::size_t i = 0; i < n; ++i) {
-    const double dx = cx[i] - bx, dy = cy[i] - by;
-    const double d2 = dx * dx + dy * dy;
-    dh2[i] = d2;
-    // a = 10 log10(max(d_h, d_min) / d0) = 5 log10(max(d_h^2, d_min^2)) - 10 log10 d0
-    a_out[i] = 0.5 * kTenOverLn10 * radio::fast_ln(d2 > min_d2 ? d2 : min_d2) - log_d0_db;
-  }
-  // The per-cell sums in explicit four-lane steps (GCC does not vectorise this loop by itself).
-  using simd::Lanes4;
-  Lanes4 yv;
-  simd::splat4(yv, y);
-  std::size_t i = 0;
-  for (; i + 4 <= n; i += 4) {
-    Lanes4 w, a, acc;
-    simd::load4(w, w_out + i);
-    simd::load4(a, a_out + i);
-    const auto add = [&](double* p, const Lanes4& v) {
-      simd::load4(acc, p + i);
-      acc += v;
-      simd::store4(p + i, acc);
-    };
-    add(sw, w);
-    add(sa, a);
-    add(sww, w * w);
-    add(swa, w * a);
-    add(saa, a * a);
-    add(swy, w * yv);
-    add(say, a * yv);
-  }
-  for (; i < n; ++i) {
-    const double w = w_out[i], a = a_out[i];
-    sw[i] += w, sa[i] += a, sww[i] += w * w, swa[i] += w * a, saa[i] += a * a, swy[i] += w * y, say[i] += a * y;
-  }
-  for (std::size_t h = 0; h < in.n_heights; ++h) {
-    const double dz = in.reference_z + in.heights[h] - in.bz;
-    const double dz2 = dz * dz;
-    const std::size_t off = h * in.layer;
-    double* __restrict su = st.su + off;
-    double* __restrict suu = st.suu + off;
-    double* __restrict suw = st.suw + off;
-    double* __restrict sua = st.sua + off;
-    double* __restrict suy = st.suy + off;
-    for (std::size_t c = 0; c < n; ++c) {
-      const double d2 = dh2[c] + dz2;
-      // u = -10 log10(max(d, d_min) / d0)
-      const double u = log_d0_db - 0.5 * kTenOverLn10 * radio::fast_ln(d2 > min_d2 ? d2 : min_d2);
-      su[c] += u;
-      suu[c] += u * u;
-      suw[c] += u * w_out[c];
-      sua[c] += u * a_out[c];
-      suy[c] += u * y;
-    }
-  }
-}
-
-// The same sums for a receiver snapped to a cell centre: a and u read from the translation-invariant
-// kernels (Belief's kernel_a_, kernel_u_) instead of computed, so no log is taken per hypothesis.
-struct KernelInput {
-  std::size_t cells;
-  double rssi;
-  const std::uint16_t* half_walls;
-  const double* a;             // kernel_a_ at this tile's first cell's offset, then contiguous
-  const double* const* u;      // per height: kernel_u_[h] at the same offset
-  std::size_t n_heights;
-  std::size_t layer;
-};
-
-RFTAXIS_SIMD_CLONES void fold_tile_kernel(const KernelInput& in, const TileStats& st, double* __restrict w_out) {
-  const std::size_t n = in.cells;
-  const double y = in.rssi;
-  const std::uint16_t* __restrict half_walls = in.half_walls;
-  const double* __restrict a_in = in.a;
-  for (std::size_t i = 0; i < n; ++i) w_out[i] = -0.5 * static_cast<double>(half_walls[i]);
+// The sums of one bin over a tile: per cell (w, a and their products with each other and y) and, for one
+// height, the terms of u. Four-lane GNU vectors (GCC does not vectorise these loops by itself); every
+// pointer is restrict (the arrays are distinct, and a dozen pointers are more than its run-time alias
+// checks cover). Always inlined: each caller's AVX2 clone gets its own AVX2 copy (a call would run SSE2).
+[[gnu::always_inline]] inline void add_cell_sums(const TileStats& st, const double* __restrict w_in, const double* __restrict a_in, double y,
+                          std::size_t n) {
   using simd::Lanes4;
   Lanes4 yv;
   simd::splat4(yv, y);
@@ -156,7 +70,7 @@ RFTAXIS_SIMD_CLONES void fold_tile_kernel(const KernelInput& in, const TileStats
   std::size_t i = 0;
   for (; i + 4 <= n; i += 4) {
     Lanes4 w, a, acc;
-    simd::load4(w, w_out + i);
+    simd::load4(w, w_in + i);
     simd::load4(a, a_in + i);
     const auto add = [&](double* p, const Lanes4& v) {
       simd::load4(acc, p + i);
@@ -172,39 +86,93 @@ RFTAXIS_SIMD_CLONES void fold_tile_kernel(const KernelInput& in, const TileStats
     add(say, a * yv);
   }
   for (; i < n; ++i) {
-    const double w = w_out[i], a = a_in[i];
+    const double w = w_in[i], a = a_in[i];
     sw[i] += w, sa[i] += a, sww[i] += w * w, swa[i] += w * a, saa[i] += a * a, swy[i] += w * y, say[i] += a * y;
   }
-  for (std::size_t h = 0; h < in.n_heights; ++h) {
-    const std::size_t off = h * in.layer;
-    const double* __restrict u_in = in.u[h];
-    double* __restrict su = st.su + off;
-    double* __restrict suu = st.suu + off;
-    double* __restrict suw = st.suw + off;
-    double* __restrict sua = st.sua + off;
-    double* __restrict suy = st.suy + off;
-    std::size_t c = 0;
-    for (; c + 4 <= n; c += 4) {
-      Lanes4 u, w, a, acc;
-      simd::load4(u, u_in + c);
-      simd::load4(w, w_out + c);
-      simd::load4(a, a_in + c);
-      const auto add = [&](double* p, const Lanes4& v) {
-        simd::load4(acc, p + c);
-        acc += v;
-        simd::store4(p + c, acc);
-      };
-      add(su, u);
-      add(suu, u * u);
-      add(suw, u * w);
-      add(sua, u * a);
-      add(suy, u * yv);
-    }
-    for (; c < n; ++c) {
-      const double u = u_in[c];
-      su[c] += u, suu[c] += u * u, suw[c] += u * w_out[c], sua[c] += u * a_in[c], suy[c] += u * y;
-    }
+}
+
+[[gnu::always_inline]] inline void add_height_sums(const TileStats& st, std::size_t offset, const double* __restrict u_in,
+                            const double* __restrict w_in, const double* __restrict a_in, double y, std::size_t n) {
+  using simd::Lanes4;
+  Lanes4 yv;
+  simd::splat4(yv, y);
+  double* __restrict su = st.su + offset;
+  double* __restrict suu = st.suu + offset;
+  double* __restrict suw = st.suw + offset;
+  double* __restrict sua = st.sua + offset;
+  double* __restrict suy = st.suy + offset;
+  std::size_t c = 0;
+  for (; c + 4 <= n; c += 4) {
+    Lanes4 u, w, a, acc;
+    simd::load4(u, u_in + c);
+    simd::load4(w, w_in + c);
+    simd::load4(a, a_in + c);
+    const auto add = [&](double* p, const Lanes4& v) {
+      simd::load4(acc, p + c);
+      acc += v;
+      simd::store4(p + c, acc);
+    };
+    add(su, u);
+    add(suu, u * u);
+    add(suw, u * w);
+    add(sua, u * a);
+    add(suy, u * yv);
   }
+  for (; c < n; ++c) {
+    const double u = u_in[c];
+    su[c] += u, suu[c] += u * u, suw[c] += u * w_in[c], sua[c] += u * a_in[c], suy[c] += u * y;
+  }
+}
+
+// A receiver anywhere: the distance terms computed for every cell (one log per cell, and per cell and height).
+RFTAXIS_SIMD_CLONES void fold_tile(const TileInput& in, const TileStats& st, double* __restrict dh2,
+                                   double* __restrict w_out, double* __restrict a_out, double* __restrict u_out) {
+  const std::size_t n = in.cells;
+  const double min_d2 = in.min_d2, log_d0_db = in.log_d0_db, bx = in.bx, by = in.by;
+  const double* __restrict cx = in.x;
+  const double* __restrict cy = in.y;
+  const std::uint16_t* __restrict half_walls = in.half_walls;
+  // The wall counts in a loop of their own (a uint16 -> double conversion beside the double loads keeps
+  // GCC from vectorising the loop below).
+  for (std::size_t i = 0; i < n; ++i) w_out[i] = -0.5 * static_cast<double>(half_walls[i]);
+  for (std::size_t i = 0; i < n; ++i) {
+    const double dx = cx[i] - bx, dy = cy[i] - by;
+    const double d2 = dx * dx + dy * dy;
+    dh2[i] = d2;
+    // a = 10 log10(max(d_h, d_min) / d0) = 5 log10(max(d_h^2, d_min^2)) - 10 log10 d0
+    a_out[i] = 0.5 * kTenOverLn10 * radio::fast_ln(d2 > min_d2 ? d2 : min_d2) - log_d0_db;
+  }
+  add_cell_sums(st, w_out, a_out, in.rssi, n);
+  for (std::size_t h = 0; h < in.n_heights; ++h) {
+    const double dz = in.reference_z + in.heights[h] - in.bz;
+    const double dz2 = dz * dz;
+    for (std::size_t c = 0; c < n; ++c) {
+      const double d2 = dh2[c] + dz2;
+      // u = -10 log10(max(d, d_min) / d0)
+      u_out[c] = log_d0_db - 0.5 * kTenOverLn10 * radio::fast_ln(d2 > min_d2 ? d2 : min_d2);
+    }
+    add_height_sums(st, h * in.layer, u_out, w_out, a_out, in.rssi, n);
+  }
+}
+
+// A receiver snapped to a cell centre: a and u read from the translation-invariant kernels (Belief's
+// kernel_a_, kernel_u_) instead of computed, so no log is taken per hypothesis.
+struct KernelInput {
+  std::size_t cells;
+  double rssi;
+  const std::uint16_t* half_walls;
+  const double* a;             // kernel_a_ at this tile's first cell's offset, then contiguous
+  const double* const* u;      // per height: kernel_u_[h] at the same offset
+  std::size_t n_heights;
+  std::size_t layer;
+};
+
+RFTAXIS_SIMD_CLONES void fold_tile_kernel(const KernelInput& in, const TileStats& st, double* __restrict w_out) {
+  const std::size_t n = in.cells;
+  const std::uint16_t* __restrict half_walls = in.half_walls;
+  for (std::size_t i = 0; i < n; ++i) w_out[i] = -0.5 * static_cast<double>(half_walls[i]);
+  add_cell_sums(st, w_out, in.a, in.rssi, n);
+  for (std::size_t h = 0; h < in.n_heights; ++h) add_height_sums(st, h * in.layer, in.u[h], w_out, in.a, in.rssi, n);
 }
 
 }  // namespace
@@ -382,7 +350,7 @@ void Belief::flush() {
 
 void Belief::fold(std::size_t first, std::size_t last) {
   const std::size_t cells = grid_.size();
-  double dh2[kTileCells], w[kTileCells], a[kTileCells];
+  double dh2[kTileCells], w[kTileCells], a[kTileCells], u[kTileCells];
   const TileStats st{sw_.data() + first,  sa_.data() + first,  sww_.data() + first, swa_.data() + first,
                      saa_.data() + first, swy_.data() + first, say_.data() + first, su_.data() + first,
                      suu_.data() + first, suw_.data() + first, sua_.data() + first, suy_.data() + first};
@@ -417,7 +385,7 @@ void Belief::fold(std::size_t first, std::size_t last) {
                        10.0 * std::log10(options_.reference_distance_m),
                        options_.min_distance_m * options_.min_distance_m,
                        cells};
-    fold_tile(in, st, dh2, w, a);
+    fold_tile(in, st, dh2, w, a, u);
   }
 }
 
