@@ -37,8 +37,9 @@ struct LocateOptions {
   /// One bin per this much path travelled [m]: the readings of a bin are averaged into one observation
   /// (shadowing is correlated over metres: consecutive readings are not independent evidence).
   double bin_m = 1.0;
-  /// The shadowing correlation distance d_c the robot assumes [m] (indoors 1-5 m: Gudmundson 1991; the
-  /// Kolakowski flat's fit 3.4 m; chosen on the tuning worlds of docs/locate.md). Bins close together are
+  /// The residuals' correlation distance d_c the robot assumes [m]: an effective value chosen on the tuning
+  /// worlds of docs/locate.md (0.5 m), below the shadowing's physical 2-5 m (Gudmundson 1991; the Kolakowski
+  /// flat's 3.4 m) because the exponential model stands in for all of the law's misfit. Bins close together are
   /// not independent evidence, and a place passed twice is not learnt twice: with exponentially
   /// correlated residuals the N bins are worth N_eff = N^2 / sum_ij exp(-|x_i - x_j| / d_c) independent
   /// ones (the design effect of a mean; along a straight path N_eff -> N tanh(bin_m / (2 d_c)), the AR(1)
