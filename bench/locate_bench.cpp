@@ -1,7 +1,8 @@
 // The belief's cost (module locate) at the Kolakowski flat's size: 9 x 7 m at 0.1 m (90 x 70 cells) x 6
 // heights. Per bin: the wall counts (shadow rasterisation over the flat map's occupied runs) and the fold
 // into the statistics; per posterior: one 4 x 4 Cholesky per hypothesis. Speeds are read as ratios to
-// BM_BinNoWalls (the statistics alone) and BM_BinFlatWallsExact (receivers not snapped) in the same run (docs/performance.md, "The belief").
+// BM_BinNoWalls (the statistics alone) and BM_BinFlatWallsExact (receivers not snapped) in the same run
+// (docs/performance.md, "The belief").
 #include <benchmark/benchmark.h>
 
 #include <memory>
@@ -104,7 +105,8 @@ void BM_Posterior(benchmark::State& state) {
   for (const auto& b : drive(64)) belief.add(b);
   belief.flush();
   for (auto _ : state) benchmark::DoNotOptimize(belief.posterior());
-  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(flat_grid().size() * flat_options().heights_m.size()));
+  state.SetItemsProcessed(state.iterations() *
+                          static_cast<std::int64_t>(flat_grid().size() * flat_options().heights_m.size()));
 }
 
 BENCHMARK(BM_BinNoWalls)->Unit(benchmark::kMicrosecond);

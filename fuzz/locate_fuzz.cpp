@@ -34,7 +34,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
   std::vector<calibrate::RawReading> raw;
   for (const auto& r : csv.rows) raw.push_back({r.position, r.node, r.rssi_dbm, r.time_s, r.line});
-  const auto survey = calibrate::make_survey(raw, csv.has_time, csv.nodes, std::vector<Vec3>(csv.nodes.size(), Vec3::Zero()), "fuzz");
+  const auto survey =
+      calibrate::make_survey(raw, csv.has_time, csv.nodes, std::vector<Vec3>(csv.nodes.size(), Vec3::Zero()), "fuzz");
   for (const auto& node : survey.nodes) {
     if (node.readings.empty()) continue;
     std::vector<locate::PathReading> readings;

@@ -10,10 +10,9 @@
 #include <iomanip>
 #include <iostream>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <sstream>
-
-#include <nlohmann/json.hpp>
 
 #include "commands.hpp"
 #include "rftaxis/core/error.hpp"
@@ -47,10 +46,12 @@ struct LocateCliOptions {
 
 // Option names of LocateOptions::validate as the command's flags.
 [[noreturn]] void rethrow_as_flag(const ConfigError& e) {
-  static const std::map<std::string, std::string> flags = {
-      {"grid_m", "--grid"}, {"heights_m", "--heights"}, {"bin_m", "--bin"}, {"radius_m", "--radius"}, {"weight", "--weight"}, {"correlation_m", "--correlation"}};
+  static const std::map<std::string, std::string> flags = {{"grid_m", "--grid"},   {"heights_m", "--heights"},
+                                                           {"bin_m", "--bin"},     {"radius_m", "--radius"},
+                                                           {"weight", "--weight"}, {"correlation_m", "--correlation"}};
   const auto it = flags.find(e.key());
-  if (e.file() == "<locate options>") throw ConfigError("<command line>", 0, it != flags.end() ? it->second : e.key(), e.reason());
+  if (e.file() == "<locate options>")
+    throw ConfigError("<command line>", 0, it != flags.end() ? it->second : e.key(), e.reason());
   throw e;
 }
 
@@ -75,9 +76,12 @@ std::vector<double> parse_heights(const std::string& text) {
   if (text.find(':') == std::string::npos) return parse_numbers(text, ',', "--heights");
   const auto v = parse_numbers(text, ':', "--heights");
   if (v.size() != 3 || !(v[2] > 0.0) || v[1] < v[0])
-    throw ConfigError("<command line>", 0, "--heights", "expected FROM:TO:STEP with STEP > 0 and TO >= FROM, got '" + text + "'");
+    throw ConfigError("<command line>", 0, "--heights",
+                      "expected FROM:TO:STEP with STEP > 0 and TO >= FROM, got '" + text + "'");
   const double count = std::floor((v[1] - v[0]) / v[2] + 1e-9) + 1.0;
-  if (count > 64) throw ConfigError("<command line>", 0, "--heights", "at most 64 heights, '" + text + "' gives " + std::to_string(static_cast<long>(count)));
+  if (count > 64)
+    throw ConfigError("<command line>", 0, "--heights",
+                      "at most 64 heights, '" + text + "' gives " + std::to_string(static_cast<long>(count)));
   std::vector<double> h;
   for (int i = 0; i < static_cast<int>(count); ++i) h.push_back(v[0] + i * v[2]);
   return h;
@@ -181,12 +185,20 @@ int run_simulate(const LocateCliOptions& o, const experiment::Scenario& s) {
                       {"median_r90_m", median(r90)}};
   nlohmann::json per = nlohmann::json::array();
   for (const auto& r : rows)
-    per.push_back({{"episode", r.episode}, {"error_m", r.error_m}, {"baseline_error_m", r.baseline_error_m},
-                   {"r50_m", r.r50_m}, {"r90_m", r.r90_m}, {"inside_50", r.inside_50}, {"inside_90", r.inside_90},
-                   {"p_within_radius", r.p_within_radius}, {"readings", r.readings}, {"bins", r.bins}});
+    per.push_back({{"episode", r.episode},
+                   {"error_m", r.error_m},
+                   {"baseline_error_m", r.baseline_error_m},
+                   {"r50_m", r.r50_m},
+                   {"r90_m", r.r90_m},
+                   {"inside_50", r.inside_50},
+                   {"inside_90", r.inside_90},
+                   {"p_within_radius", r.p_within_radius},
+                   {"readings", r.readings},
+                   {"bins", r.bins}});
   if (!o.out.empty()) {
     std::filesystem::create_directories(o.out);
-    std::ofstream(std::filesystem::path(o.out) / "locate_check.json") << nlohmann::json{{"summary", j}, {"episodes", per}}.dump(2) << "\n";
+    std::ofstream(std::filesystem::path(o.out) / "locate_check.json")
+        << nlohmann::json{{"summary", j}, {"episodes", per}}.dump(2) << "\n";
   }
   if (o.json) {
     std::cout << nlohmann::json{{"summary", j}, {"episodes", per}}.dump(2) << "\n";
@@ -217,13 +229,15 @@ int run_locate(LocateCliOptions o) {
       rethrow_as_flag(e);
     }
   }
-  if (o.survey.empty()) throw ConfigError("<command line>", 0, "survey", "give a survey CSV (or --simulate N with --scenario)");
+  if (o.survey.empty())
+    throw ConfigError("<command line>", 0, "survey", "give a survey CSV (or --simulate N with --scenario)");
   experiment::LocateRequest q;
   q.survey = o.survey;
   q.scenario = scenario;
   if (!o.bounds.empty()) {
     const auto b = parse_numbers(o.bounds, ',', "--bounds");
-    if (b.size() != 4) throw ConfigError("<command line>", 0, "--bounds", "expected X0,Y0,X1,Y1, got '" + o.bounds + "'");
+    if (b.size() != 4)
+      throw ConfigError("<command line>", 0, "--bounds", "expected X0,Y0,X1,Y1, got '" + o.bounds + "'");
     q.bounds = std::array<double, 4>{b[0], b[1], b[2], b[3]};
   }
   q.margin_m = o.margin_m;
@@ -245,7 +259,8 @@ int run_locate(LocateCliOptions o) {
         const auto& n = report.nodes[i];
         const auto t = report.truth.find(n.name);
         const std::optional<Vec3> truth = t == report.truth.end() ? std::nullopt : std::optional<Vec3>(t->second);
-        posterior_figure(n, report.floor, report.drives[i].readings, truth, std::filesystem::path(o.out) / ("posterior_" + n.name + ".png"));
+        posterior_figure(n, report.floor, report.drives[i].readings, truth,
+                         std::filesystem::path(o.out) / ("posterior_" + n.name + ".png"));
         if (!n.curve.empty()) curve_figure(n, std::filesystem::path(o.out) / ("curve_" + n.name + ".png"));
       }
   }
@@ -259,16 +274,17 @@ int run_locate(LocateCliOptions o) {
   if (!report.truth.empty()) std::cout << "   error [m] in90  free-fit error [m]";
   std::cout << "\n";
   for (const auto& n : report.nodes) {
-    std::cout << std::left << std::setw(12) << n.name << std::right << std::setw(8) << n.readings << std::setw(5) << n.bins
-              << "  (" << std::setw(5) << n.estimate_m.x() << ", " << std::setw(5) << n.estimate_m.y() << ")  "
-              << std::setw(4) << n.height_mean_m << " +- " << std::setw(4) << n.height_sd_m << std::setw(8) << n.r50.radius_m
-              << std::setw(8) << n.r90.radius_m << std::setw(10) << n.p_within_radius << "  (" << std::setw(5)
-              << n.baseline.position_m.x() << ", " << std::setw(5) << n.baseline.position_m.y() << ")";
+    std::cout << std::left << std::setw(12) << n.name << std::right << std::setw(8) << n.readings << std::setw(5)
+              << n.bins << "  (" << std::setw(5) << n.estimate_m.x() << ", " << std::setw(5) << n.estimate_m.y()
+              << ")  " << std::setw(4) << n.height_mean_m << " +- " << std::setw(4) << n.height_sd_m << std::setw(8)
+              << n.r50.radius_m << std::setw(8) << n.r90.radius_m << std::setw(10) << n.p_within_radius << "  ("
+              << std::setw(5) << n.baseline.position_m.x() << ", " << std::setw(5) << n.baseline.position_m.y() << ")";
     const auto t = report.truth.find(n.name);
     if (t != report.truth.end()) {
       const Vec2 p = t->second.head<2>();
-      std::cout << std::setw(11) << (n.estimate_m.head<2>() - p).norm() << "  " << (n.posterior.inside(n.r90, p) ? "yes " : "no  ")
-                << std::setw(12) << (n.baseline.position_m - p).norm();
+      std::cout << std::setw(11) << (n.estimate_m.head<2>() - p).norm() << "  "
+                << (n.posterior.inside(n.r90, p) ? "yes " : "no  ") << std::setw(12)
+                << (n.baseline.position_m - p).norm();
     }
     std::cout << "\n";
   }
@@ -279,36 +295,56 @@ int run_locate(LocateCliOptions o) {
 
 void add_locate_command(CLI::App& app, int& exit_code) {
   auto o = std::make_shared<LocateCliOptions>();
-  auto* sub = app.add_subcommand("locate", "Where is the node? A posterior from a recorded drive (survey CSV), the floor plan and an unknown radio law");
-  sub->add_option("survey", o->survey, "Survey CSV of the drive: x_m,y_m[,z_m],node,rssi_dbm[,time_s]")->check(CLI::ExistingFile);
-  auto* sc = sub->add_option("--scenario", o->scenario.file, "Scenario giving the floor plan: world.bounds, walls, map (never its nodes)")
+  auto* sub = app.add_subcommand(
+      "locate",
+      "Where is the node? A posterior from a recorded drive (survey CSV), the floor plan and an unknown radio law");
+  sub->add_option("survey", o->survey, "Survey CSV of the drive: x_m,y_m[,z_m],node,rssi_dbm[,time_s]")
+      ->check(CLI::ExistingFile);
+  auto* sc = sub->add_option("--scenario", o->scenario.file,
+                             "Scenario giving the floor plan: world.bounds, walls, map (never its nodes)")
                  ->check(CLI::ExistingFile);
   sub->add_option("--set", o->scenario.sets, "Override a scenario key: key.path=value (repeatable)");
-  sub->add_option("--bounds", o->bounds, "The grid's extent X0,Y0,X1,Y1 [m] (default: the scenario's bounds, else the drive's extent + --margin)");
+  sub->add_option(
+      "--bounds", o->bounds,
+      "The grid's extent X0,Y0,X1,Y1 [m] (default: the scenario's bounds, else the drive's extent + --margin)");
   sub->add_option("--margin", o->margin_m, "Without a scenario or --bounds: metres added around the drive's extent")
-      ->check(CLI::Range(0.0, 1000.0))->capture_default_str();
-  sub->add_option("--node", o->nodes, "Locate this node (repeatable; default: every node of the survey)");
-  sub->add_option("--nodes", o->truth_file, "True node positions CSV node,x_m,y_m[,z_m]: for scoring only")->check(CLI::ExistingFile);
-  sub->add_option("--grid", o->locate.grid_m, "Cell edge of the position grid [m]")->capture_default_str();
-  sub->add_option("--heights", o->heights, "Node height hypotheses above the receiver's antenna [m]: FROM:TO:STEP or a list h1,h2")
+      ->check(CLI::Range(0.0, 1000.0))
       ->capture_default_str();
-  sub->add_option("--bin", o->locate.bin_m, "Path length per bin of readings [m] (0: every reading its own)")->capture_default_str();
+  sub->add_option("--node", o->nodes, "Locate this node (repeatable; default: every node of the survey)");
+  sub->add_option("--nodes", o->truth_file, "True node positions CSV node,x_m,y_m[,z_m]: for scoring only")
+      ->check(CLI::ExistingFile);
+  sub->add_option("--grid", o->locate.grid_m, "Cell edge of the position grid [m]")->capture_default_str();
+  sub->add_option("--heights", o->heights,
+                  "Node height hypotheses above the receiver's antenna [m]: FROM:TO:STEP or a list h1,h2")
+      ->capture_default_str();
+  sub->add_option("--bin", o->locate.bin_m, "Path length per bin of readings [m] (0: every reading its own)")
+      ->capture_default_str();
   sub->add_option("--correlation", o->locate.correlation_m,
-                  "The shadowing correlation distance the robot assumes [m]: the bins count N_eff = N^2 / sum exp(-d_ij / correlation) (0: N)")
+                  "The shadowing correlation distance the robot assumes [m]: the bins count N_eff = N^2 / sum "
+                  "exp(-d_ij / correlation) (0: N)")
       ->capture_default_str();
   sub->add_option("--weight", o->locate.weight,
                   "A fixed weight w in (0, 1] of each bin's likelihood (0: N_eff / N from --correlation)")
       ->capture_default_str();
-  sub->add_option("--radius", o->locate.radius_m, "Report P(node within this radius of the estimate) [m]")->capture_default_str();
-  sub->add_option("--curve-step", o->curve_step_m, "Error and 90 % radius every this many metres of the drive (0: no curve)")
-      ->check(CLI::Range(0.0, 1000.0))->capture_default_str();
-  sub->add_option("--simulate", o->simulate, "Instead: N drives simulated in the scenario's worlds, located; credible-region coverage")
+  sub->add_option("--radius", o->locate.radius_m, "Report P(node within this radius of the estimate) [m]")
+      ->capture_default_str();
+  sub->add_option("--curve-step", o->curve_step_m,
+                  "Error and 90 % radius every this many metres of the drive (0: no curve)")
+      ->check(CLI::Range(0.0, 1000.0))
+      ->capture_default_str();
+  sub->add_option("--simulate", o->simulate,
+                  "Instead: N drives simulated in the scenario's worlds, located; credible-region coverage")
       ->check(CLI::Range(std::size_t{1}, std::size_t{100000}));
-  sub->add_option("--first-episode", o->first_episode, "--simulate: the first episode (world) index")->capture_default_str();
-  sub->add_option("--path", o->path_m, "--simulate: metres driven per drive")->check(CLI::Range(1.0, 100000.0))->capture_default_str();
-  sub->add_flag("--random-node", o->random_node, "--simulate: draw the node anywhere in the bounds, at a random height and pattern, per episode");
+  sub->add_option("--first-episode", o->first_episode, "--simulate: the first episode (world) index")
+      ->capture_default_str();
+  sub->add_option("--path", o->path_m, "--simulate: metres driven per drive")
+      ->check(CLI::Range(1.0, 100000.0))
+      ->capture_default_str();
+  sub->add_flag("--random-node", o->random_node,
+                "--simulate: draw the node anywhere in the bounds, at a random height and pattern, per episode");
   sub->add_option("--out", o->out, "Directory for locate.json and the figures");
-  sub->add_flag("--no-figures", [o](std::int64_t) { o->figures = false; }, "Skip the figures (no gnuplot needed)");
+  sub->add_flag(
+      "--no-figures", [o](std::int64_t) { o->figures = false; }, "Skip the figures (no gnuplot needed)");
   sub->add_flag("--json", o->json, "Print the JSON report instead of the table");
   sub->callback([o, sc, &exit_code] {
     o->scenario_given = sc->count() > 0;

@@ -75,8 +75,8 @@ void bind_locate(py::module_& m) {
       py::arg("survey"), py::arg("scenario") = py::none(), py::arg("bounds") = py::none(),
       py::arg("margin_m") = dr.margin_m, py::arg("nodes") = std::vector<std::string>{}, py::arg("truth") = py::none(),
       py::arg("grid_m") = d.grid_m, py::arg("heights_m") = d.heights_m, py::arg("bin_m") = d.bin_m,
-      py::arg("correlation_m") = d.correlation_m, py::arg("weight") = d.weight, py::arg("radius_m") = d.radius_m, py::arg("curve_step_m") = dr.curve_step_m,
-      "(report dict, {node: posterior arrays}); use rftaxis.locate.");
+      py::arg("correlation_m") = d.correlation_m, py::arg("weight") = d.weight, py::arg("radius_m") = d.radius_m,
+      py::arg("curve_step_m") = dr.curve_step_m, "(report dict, {node: posterior arrays}); use rftaxis.locate.");
 }
 
 }  // namespace rftaxis::python

@@ -1,8 +1,8 @@
 #include "rftaxis/experiment/locate_run.hpp"
 
 #include <algorithm>
-#include <iomanip>
 #include <cmath>
+#include <iomanip>
 #include <limits>
 #include <numbers>
 #include <sstream>
@@ -115,8 +115,8 @@ FreeFit free_log_distance_fit(const world::GridGeometry& grid, const std::vector
   return best;
 }
 
-NodeLocation locate_node(const std::string& name, const std::vector<locate::PathReading>& readings, double reference_z_m,
-                         const LocateFloor& floor, const locate::LocateOptions& options,
+NodeLocation locate_node(const std::string& name, const std::vector<locate::PathReading>& readings,
+                         double reference_z_m, const LocateFloor& floor, const locate::LocateOptions& options,
                          const std::optional<Vec2>& truth, double curve_step_m) {
   options.validate();
   NodeLocation out;
@@ -155,7 +155,8 @@ NodeLocation locate_node(const std::string& name, const std::vector<locate::Path
   out.r50 = p.region(0.5);
   out.r90 = p.region(0.9);
   out.p_within_radius = p.probability_within(out.estimate_m.head<2>(), options.radius_m);
-  const auto k = static_cast<std::size_t>(std::max_element(p.probability.begin(), p.probability.end()) - p.probability.begin());
+  const auto k =
+      static_cast<std::size_t>(std::max_element(p.probability.begin(), p.probability.end()) - p.probability.begin());
   const std::size_t cell = k % grid.size();
   out.radio = belief.radio_estimate({static_cast<int>(cell % static_cast<std::size_t>(grid.width)),
                                      static_cast<int>(cell / static_cast<std::size_t>(grid.width))},
@@ -265,28 +266,44 @@ nlohmann::json vec(const Vec2& v) { return {v.x(), v.y()}; }
 
 }  // namespace
 
-nlohmann::json locate_json(const NodeLocation& n, const locate::LocateOptions& options, const std::optional<Vec3>& truth) {
+nlohmann::json locate_json(const NodeLocation& n, const locate::LocateOptions& options,
+                           const std::optional<Vec3>& truth) {
   const locate::Posterior& p = n.posterior;
   nlohmann::json heights = nlohmann::json::array();
-  for (std::size_t h = 0; h < p.heights_m.size(); ++h) heights.push_back({{"height_m", p.heights_m[h]}, {"p", p.height_probability[h]}});
-  nlohmann::json j = {
-      {"name", n.name},
-      {"readings", n.readings},
-      {"bins", n.bins},
-      {"path_m", n.path_m},
-      {"estimate_m", vec(n.estimate_m)},
-      {"map_m", vec(n.map_m)},
-      {"height_m", {{"mean", n.height_mean_m}, {"sd", n.height_sd_m}, {"above_antenna_z_m", p.reference_z_m}, {"posterior", heights}}},
-      {"credible", {{"r50_m", n.r50.radius_m}, {"r90_m", n.r90.radius_m}, {"area50_m2", n.r50.area_m2}, {"area90_m2", n.r90.area_m2}}},
-      {"p_within_radius", n.p_within_radius},
-      {"radius_m", options.radius_m},
-      {"evidence_weight", p.evidence_weight},
-      {"radio_at_map",
-       {{"p0_dbm", n.radio.theta[0]}, {"exponent", n.radio.theta[1]}, {"wall_loss_db", n.radio.theta[2]},
-        {"pattern_exponent", n.radio.theta[3]}, {"sd", {n.radio.theta_sd[0], n.radio.theta_sd[1], n.radio.theta_sd[2], n.radio.theta_sd[3]}},
-        {"sigma_db", n.radio.sigma_db}}},
-      {"baseline", {{"method", "free log-distance fit (isotropic, no walls)"}, {"estimate_m", vec(n.baseline.position_m)},
-                    {"p0_dbm", n.baseline.p0_dbm}, {"exponent", n.baseline.exponent}, {"rmse_db", n.baseline.rmse_db}}}};
+  for (std::size_t h = 0; h < p.heights_m.size(); ++h)
+    heights.push_back({{"height_m", p.heights_m[h]}, {"p", p.height_probability[h]}});
+  nlohmann::json j = {{"name", n.name},
+                      {"readings", n.readings},
+                      {"bins", n.bins},
+                      {"path_m", n.path_m},
+                      {"estimate_m", vec(n.estimate_m)},
+                      {"map_m", vec(n.map_m)},
+                      {"height_m",
+                       {{"mean", n.height_mean_m},
+                        {"sd", n.height_sd_m},
+                        {"above_antenna_z_m", p.reference_z_m},
+                        {"posterior", heights}}},
+                      {"credible",
+                       {{"r50_m", n.r50.radius_m},
+                        {"r90_m", n.r90.radius_m},
+                        {"area50_m2", n.r50.area_m2},
+                        {"area90_m2", n.r90.area_m2}}},
+                      {"p_within_radius", n.p_within_radius},
+                      {"radius_m", options.radius_m},
+                      {"evidence_weight", p.evidence_weight},
+                      {"radio_at_map",
+                       {{"p0_dbm", n.radio.theta[0]},
+                        {"exponent", n.radio.theta[1]},
+                        {"wall_loss_db", n.radio.theta[2]},
+                        {"pattern_exponent", n.radio.theta[3]},
+                        {"sd", {n.radio.theta_sd[0], n.radio.theta_sd[1], n.radio.theta_sd[2], n.radio.theta_sd[3]}},
+                        {"sigma_db", n.radio.sigma_db}}},
+                      {"baseline",
+                       {{"method", "free log-distance fit (isotropic, no walls)"},
+                        {"estimate_m", vec(n.baseline.position_m)},
+                        {"p0_dbm", n.baseline.p0_dbm},
+                        {"exponent", n.baseline.exponent},
+                        {"rmse_db", n.baseline.rmse_db}}}};
   if (truth) {
     const Vec2 t = truth->head<2>();
     j["truth"] = {{"position_m", vec(*truth)},
@@ -324,11 +341,12 @@ LocateReport run_locate(const LocateRequest& q) {
   for (const auto& d : out.drives)
     if (d.readings.size() < kMinLocateReadings)
       throw ConfigError(file, d.first_line, "node",
-                        "node '" + d.name + "' has " + std::to_string(d.readings.size()) + " readings, fewer than the " +
-                            std::to_string(kMinLocateReadings) + " a belief needs");
+                        "node '" + d.name + "' has " + std::to_string(d.readings.size()) +
+                            " readings, fewer than the " + std::to_string(kMinLocateReadings) + " a belief needs");
   if (q.bounds) {
     const auto& b = *q.bounds;
-    if (!(b[2] > b[0]) || !(b[3] > b[1])) throw ConfigError("<command line>", 0, "--bounds", "needs X1 > X0 and Y1 > Y0");
+    if (!(b[2] > b[0]) || !(b[3] > b[1]))
+      throw ConfigError("<command line>", 0, "--bounds", "needs X1 > X0 and Y1 > Y0");
     if (q.scenario) out.floor = locate_floor(*q.scenario);
     out.floor.min_m = Vec2(b[0], b[1]), out.floor.max_m = Vec2(b[2], b[3]);
     out.floor.source = q.scenario ? q.scenario->source + " (bounds from --bounds)" : "--bounds";

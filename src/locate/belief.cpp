@@ -1,13 +1,12 @@
 #include "rftaxis/locate/belief.hpp"
 
+#include <Eigen/Cholesky>
+#include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
 #include <sstream>
-
-#include <Eigen/Cholesky>
-#include <Eigen/LU>
 
 #include "rftaxis/core/error.hpp"
 #include "rftaxis/core/simd.hpp"
@@ -17,8 +16,9 @@ namespace rftaxis::locate {
 namespace {
 
 constexpr std::size_t kTileCells = 64;
-constexpr double kSnapHeightTolerance_m = 1e-9;  // a receiver this close to the antenna plane is in it   // cells folded together (their statistics stay in L1/L2)
-constexpr std::size_t kQueueBins = 32;    // bins queued before add() folds them in
+constexpr double kSnapHeightTolerance_m = 1e-9;  // a receiver this close to the antenna plane is in it   // cells
+                                                 // folded together (their statistics stay in L1/L2)
+constexpr std::size_t kQueueBins = 32;           // bins queued before add() folds them in
 constexpr double kTenOverLn10 = 4.34294481903251827651;
 
 [[noreturn]] void fail(const std::string& key, const std::string& reason) {
@@ -55,8 +55,8 @@ struct TileStats {
 // height, the terms of u. Four-lane GNU vectors (GCC does not vectorise these loops by itself); every
 // pointer is restrict (the arrays are distinct, and a dozen pointers are more than its run-time alias
 // checks cover). Always inlined: each caller's AVX2 clone gets its own AVX2 copy (a call would run SSE2).
-[[gnu::always_inline]] inline void add_cell_sums(const TileStats& st, const double* __restrict w_in, const double* __restrict a_in, double y,
-                          std::size_t n) {
+[[gnu::always_inline]] inline void add_cell_sums(const TileStats& st, const double* __restrict w_in,
+                                                 const double* __restrict a_in, double y, std::size_t n) {
   using simd::Lanes4;
   Lanes4 yv;
   simd::splat4(yv, y);
@@ -91,8 +91,9 @@ struct TileStats {
   }
 }
 
-[[gnu::always_inline]] inline void add_height_sums(const TileStats& st, std::size_t offset, const double* __restrict u_in,
-                            const double* __restrict w_in, const double* __restrict a_in, double y, std::size_t n) {
+[[gnu::always_inline]] inline void add_height_sums(const TileStats& st, std::size_t offset,
+                                                   const double* __restrict u_in, const double* __restrict w_in,
+                                                   const double* __restrict a_in, double y, std::size_t n) {
   using simd::Lanes4;
   Lanes4 yv;
   simd::splat4(yv, y);
@@ -161,8 +162,8 @@ struct KernelInput {
   std::size_t cells;
   double rssi;
   const std::uint16_t* half_walls;
-  const double* a;             // kernel_a_ at this tile's first cell's offset, then contiguous
-  const double* const* u;      // per height: kernel_u_[h] at the same offset
+  const double* a;         // kernel_a_ at this tile's first cell's offset, then contiguous
+  const double* const* u;  // per height: kernel_u_[h] at the same offset
   std::size_t n_heights;
   std::size_t layer;
 };
@@ -195,10 +196,12 @@ void LocateOptions::validate() const {
     if (i > 0 && !(heights_m[i] > heights_m[i - 1])) fail("heights_m", "heights must increase");
   }
   if (!(std::isfinite(bin_m) && bin_m >= 0.0 && bin_m <= 100.0)) fail("bin_m", "must be in [0, 100] m");
-  if (!(std::isfinite(weight) && weight >= 0.0 && weight <= 1.0)) fail("weight", "must be in [0, 1] (0: from correlation_m)");
+  if (!(std::isfinite(weight) && weight >= 0.0 && weight <= 1.0))
+    fail("weight", "must be in [0, 1] (0: from correlation_m)");
   if (!(std::isfinite(correlation_m) && correlation_m >= 0.0 && correlation_m <= 1000.0))
     fail("correlation_m", "must be in [0, 1000] m");
-  if (!(std::isfinite(reference_distance_m) && reference_distance_m > 0.0)) fail("reference_distance_m", "must be > 0 m");
+  if (!(std::isfinite(reference_distance_m) && reference_distance_m > 0.0))
+    fail("reference_distance_m", "must be > 0 m");
   if (!(std::isfinite(min_distance_m) && min_distance_m > 0.0 && min_distance_m <= 10.0))
     fail("min_distance_m", "must be in (0, 10] m");
   if (!(std::isfinite(radius_m) && radius_m > 0.0)) fail("radius_m", "must be > 0 m");
@@ -319,7 +322,8 @@ void Belief::add(const Bin& input) {
   if (walls_.empty())
     std::fill(w.begin(), w.end(), std::uint16_t{0});
   else
-    walls_.half_walls_from(input.position.head<2>(), w);  // from where it was: a snapped receiver would sit on map lines
+    walls_.half_walls_from(input.position.head<2>(),
+                           w);  // from where it was: a snapped receiver would sit on map lines
 }
 
 void Belief::flush() {
@@ -366,8 +370,13 @@ void Belief::fold(std::size_t first, std::size_t last) {
       const std::size_t k0 = (row + static_cast<std::size_t>(grid_.height - 1) - static_cast<std::size_t>(at.y)) * kw +
                              (col + width - 1 - static_cast<std::size_t>(at.x));
       for (std::size_t h = 0; h < options_.heights_m.size(); ++h) u_rows[h] = kernel_u_[h].data() + k0;
-      const KernelInput kin{last - first, bin.rssi_dbm, queue_walls_.data() + b * cells + first, kernel_a_.data() + k0,
-                            u_rows, options_.heights_m.size(), cells};
+      const KernelInput kin{last - first,
+                            bin.rssi_dbm,
+                            queue_walls_.data() + b * cells + first,
+                            kernel_a_.data() + k0,
+                            u_rows,
+                            options_.heights_m.size(),
+                            cells};
       fold_tile_kernel(kin, st, w);
       continue;
     }
@@ -393,9 +402,9 @@ double Belief::log_evidence(std::size_t c, std::size_t h, double wt, Eigen::Vect
                             double* a_n, double* b_n) const {
   const std::size_t k = h * grid_.size() + c;
   Eigen::Matrix4d s;
-  s << n_, su_[k], sw_[c], sa_[c],                 //
-      su_[k], suu_[k], suw_[k], sua_[k],           //
-      sw_[c], suw_[k], sww_[c], swa_[c],           //
+  s << n_, su_[k], sw_[c], sa_[c],        //
+      su_[k], suu_[k], suw_[k], sua_[k],  //
+      sw_[c], suw_[k], sww_[c], swa_[c],  //
       sa_[c], sua_[k], swa_[c], saa_[c];
   const Eigen::Vector4d t(sy_, suy_[k], swy_[c], say_[c]);
   // The tempered likelihood: every statistic weighted by w (LocateOptions::weight).
@@ -449,7 +458,8 @@ Posterior Belief::posterior_at(double weight) const {
 
 Posterior Belief::posterior(double weight) {
   flush();
-  if (!(weight > 0.0 && weight <= 1.0)) throw Error("locate: the likelihood's weight must be in (0, 1], got " + std::to_string(weight));
+  if (!(weight > 0.0 && weight <= 1.0))
+    throw Error("locate: the likelihood's weight must be in (0, 1], got " + std::to_string(weight));
   last_weight_ = weight;
   return posterior_at(weight);
 }
@@ -490,7 +500,8 @@ Vec3 Posterior::mean_m() const {
 }
 
 Vec3 Posterior::map_m() const {
-  const auto k = static_cast<std::size_t>(std::max_element(probability.begin(), probability.end()) - probability.begin());
+  const auto k =
+      static_cast<std::size_t>(std::max_element(probability.begin(), probability.end()) - probability.begin());
   const std::size_t cells = grid.size(), c = k % cells, h = k / cells;
   const Vec2 centre = grid.centre_of({static_cast<int>(c % static_cast<std::size_t>(grid.width)),
                                       static_cast<int>(c / static_cast<std::size_t>(grid.width))});
@@ -506,7 +517,8 @@ double Posterior::height_mean_m() const {
 double Posterior::height_sd_m() const {
   const double m = height_mean_m();
   double v = 0.0;
-  for (std::size_t h = 0; h < heights_m.size(); ++h) v += height_probability[h] * (heights_m[h] - m) * (heights_m[h] - m);
+  for (std::size_t h = 0; h < heights_m.size(); ++h)
+    v += height_probability[h] * (heights_m[h] - m) * (heights_m[h] - m);
   return std::sqrt(v);
 }
 
@@ -539,4 +551,3 @@ double Posterior::probability_within(const Vec2& centre, double radius_m) const 
 }
 
 }  // namespace rftaxis::locate
-

@@ -39,7 +39,8 @@ WallCounter::WallCounter(world::GridGeometry grid, std::vector<WallSegment> segm
     if (!s.from.allFinite() || !s.to.allFinite()) throw Error("locate wall counter: wall endpoints must be finite");
     if ((s.to - s.from).norm() == 0.0) throw Error("locate wall counter: a wall has zero length");
     if (s.half_walls < 1 || s.half_walls > 2)
-      throw Error("locate wall counter: a wall's weight must be 1 or 2 half walls, got " + std::to_string(s.half_walls));
+      throw Error("locate wall counter: a wall's weight must be 1 or 2 half walls, got " +
+                  std::to_string(s.half_walls));
   }
 }
 

@@ -7,12 +7,11 @@
 // (3-D distance, horizontal distance, walls by radio::crosses) in the original basis (P0, n, L_w, q).
 #include <gtest/gtest.h>
 
+#include <Eigen/Cholesky>
+#include <Eigen/Dense>
 #include <cmath>
 #include <numbers>
 #include <vector>
-
-#include <Eigen/Cholesky>
-#include <Eigen/Dense>
 
 #include "rftaxis/core/rng.hpp"
 #include "rftaxis/locate/belief.hpp"
@@ -48,7 +47,7 @@ double brute_force_log_evidence(const std::vector<Obs>& obs, const RadioPrior& p
   const double v_centre = std::log((2.0 * b0 + rss) / (2.0 * a0 + weight * static_cast<double>(obs.size())));
   const double n = weight * static_cast<double>(obs.size());  // the tempered likelihood: each reading to the power w
 
-  constexpr int kZ = 6;            // z in [-kZ h, kZ h] on each axis
+  constexpr int kZ = 6;  // z in [-kZ h, kZ h] on each axis
   constexpr double kH = 1.0;
   // log sigma^2 from v_centre - 5 to v_centre + 16: the left tail falls as exp(-b / sigma^2), the right one
   // only as sigma^(-2 a_n) = exp(-a_n v) (a_n = 3 here: e^-48 at the end).
@@ -83,9 +82,10 @@ double brute_force_log_evidence(const std::vector<Obs>& obs, const RadioPrior& p
             inner += std::exp(-0.5 * (q + qp - q_min) / var);
           }
     // dtheta = sigma^4 |shape| h^4 dz;  N(theta | m0, sigma^2 V0) has normaliser (2 pi sigma^2)^-2 |V0|^-1/2.
-    const double log_term = std::log(inner) - 0.5 * q_min / var + 4.0 * std::log(sigma) + log_det_shape + 4.0 * std::log(kH) -
-                            0.5 * n * std::log(2.0 * std::numbers::pi * var) -
-                            0.5 * 4 * std::log(2.0 * std::numbers::pi * var) - 0.5 * log_det_v0 + log_ig + std::log(kDv);
+    const double log_term = std::log(inner) - 0.5 * q_min / var + 4.0 * std::log(sigma) + log_det_shape +
+                            4.0 * std::log(kH) - 0.5 * n * std::log(2.0 * std::numbers::pi * var) -
+                            0.5 * 4 * std::log(2.0 * std::numbers::pi * var) - 0.5 * log_det_v0 + log_ig +
+                            std::log(kDv);
     terms.push_back(log_term);
     if (first || log_term > scale) scale = log_term, first = false;
   }
@@ -114,7 +114,8 @@ void check_exactness(double fixed_weight, double correlation_m, bool snapped = f
   std::vector<Vec3> walls_from;
   for (int i = 0; i < 6; ++i) {
     Bin b;
-    b.position = Vec3(-1.0 + 5.0 * rng.uniform(), -1.0 + 5.0 * rng.uniform(), reference_z + 0.2 * (rng.uniform() - 0.5));
+    b.position =
+        Vec3(-1.0 + 5.0 * rng.uniform(), -1.0 + 5.0 * rng.uniform(), reference_z + 0.2 * (rng.uniform() - 0.5));
     if (snapped && i % 2 == 0) {
       // In the grid and in the antenna plane: the belief takes it at its cell's centre, and so does the
       // brute force below.

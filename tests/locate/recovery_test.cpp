@@ -14,11 +14,10 @@
 // We allow 3.5 standard errors (both the ratio and each RMSE against its bound).
 #include <gtest/gtest.h>
 
+#include <Eigen/Dense>
 #include <cmath>
 #include <numbers>
 #include <vector>
-
-#include <Eigen/Dense>
 
 #include "rftaxis/core/rng.hpp"
 #include "rftaxis/locate/belief.hpp"
@@ -96,7 +95,8 @@ TEST(LocateRecovery, ErrorShrinksWithThePathAtTheFisherRate) {
   EXPECT_LT(rmse_full, rmse_part);
   // Each RMSE between its bound and the bound with rounding, widened by 3.5 standard errors; the ratio
   // within the range those allow.
-  const double hi_part = std::sqrt(bound_part * bound_part + rounding), hi_full = std::sqrt(bound_full * bound_full + rounding);
+  const double hi_part = std::sqrt(bound_part * bound_part + rounding),
+               hi_full = std::sqrt(bound_full * bound_full + rounding);
   EXPECT_GT(rmse_part, bound_part * (1.0 - 3.5 * rel_se));
   EXPECT_LT(rmse_part, hi_part * (1.0 + 3.5 * rel_se));
   EXPECT_GT(rmse_full, bound_full * (1.0 - 3.5 * rel_se));

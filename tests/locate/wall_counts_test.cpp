@@ -1,5 +1,7 @@
 // WallCounter's shadow rasterisation against brute-force segment intersection (radio::crosses) at every
 // cell, on random maps: random wall segments and the edges of random occupancy grids (world/grid_edges).
+#include "rftaxis/locate/wall_counts.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cstdint>
@@ -7,7 +9,6 @@
 
 #include "rftaxis/core/error.hpp"
 #include "rftaxis/core/rng.hpp"
-#include "rftaxis/locate/wall_counts.hpp"
 #include "rftaxis/world/grid_edges.hpp"
 
 namespace rftaxis::locate {
@@ -43,7 +44,8 @@ TEST(WallCounts, RandomSegmentsMatchBruteForceAtEveryCell) {
       walls.push_back({a, a + d, rng.uniform() < 0.5 ? 1 : 2});
     }
     const WallCounter counter(test_grid(), walls);
-    for (int s = 0; s < 5; ++s) expect_all_cells_match(counter, Vec2(-1.0 + 8.3 * rng.uniform(), -0.5 + 6.1 * rng.uniform()));
+    for (int s = 0; s < 5; ++s)
+      expect_all_cells_match(counter, Vec2(-1.0 + 8.3 * rng.uniform(), -0.5 + 6.1 * rng.uniform()));
   }
 }
 
@@ -55,12 +57,14 @@ TEST(WallCounts, OccupancyGridEdgesMatchBruteForceAtEveryCell) {
     occ.geometry.resolution_m = 0.2;  // coarser than the belief's grid, walls on other lines than its centres
     occ.geometry.width = 40, occ.geometry.height = 30;
     occ.cells.assign(occ.geometry.size(), world::Occupancy::kFree);
-    for (auto& c : occ.cells) if (rng.uniform() < 0.08) c = world::Occupancy::kOccupied;
+    for (auto& c : occ.cells)
+      if (rng.uniform() < 0.08) c = world::Occupancy::kOccupied;
     std::vector<WallSegment> walls;
     for (const auto& e : world::wall_edges(occ)) walls.push_back({e.from, e.to, 1});
     ASSERT_FALSE(walls.empty());
     const WallCounter counter(test_grid(), walls);
-    for (int s = 0; s < 4; ++s) expect_all_cells_match(counter, Vec2(-1.0 + 8.3 * rng.uniform(), -0.5 + 6.1 * rng.uniform()));
+    for (int s = 0; s < 4; ++s)
+      expect_all_cells_match(counter, Vec2(-1.0 + 8.3 * rng.uniform(), -0.5 + 6.1 * rng.uniform()));
   }
 }
 

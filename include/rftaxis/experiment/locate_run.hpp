@@ -9,11 +9,10 @@
 #include <cstdint>
 #include <filesystem>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "rftaxis/core/vec.hpp"
 #include "rftaxis/experiment/scenario.hpp"
@@ -30,7 +29,8 @@ struct LocateFloor {
 };
 
 /// A scenario's floor plan: world.bounds, its walls (one wall each) and its map's occupied runs (world/grid_edges:
-/// one half wall per edge). Not its nodes, wall losses or radio. Throws ConfigError when the map does not cover the bounds.
+/// one half wall per edge). Not its nodes, wall losses or radio. Throws ConfigError when the map does not cover the
+/// bounds.
 LocateFloor locate_floor(const Scenario& scenario);
 /// No floor plan: the readings' extent plus margin_m on every side, no walls.
 LocateFloor locate_floor_from_extent(const std::vector<Vec3>& positions, double margin_m);
@@ -79,18 +79,18 @@ struct NodeLocation {
 /// Locates one node: bins the readings (path order), builds the belief over the floor, summarises it.
 /// `truth` (scoring only, never seen by the belief) fills the curve's errors; curve_step_m > 0 adds a point
 /// every curve_step_m of path (0: no curve).
-NodeLocation locate_node(const std::string& name, const std::vector<locate::PathReading>& readings, double reference_z_m,
-                         const LocateFloor& floor, const locate::LocateOptions& options,
+NodeLocation locate_node(const std::string& name, const std::vector<locate::PathReading>& readings,
+                         double reference_z_m, const LocateFloor& floor, const locate::LocateOptions& options,
                          const std::optional<Vec2>& truth = std::nullopt, double curve_step_m = 0.0);
 
 /// `rftaxis locate SURVEY`: every chosen node of a recorded drive located over a floor.
 struct LocateRequest {
   std::filesystem::path survey;
-  std::optional<Scenario> scenario;            ///< the floor plan (bounds, walls, map); never its nodes
-  std::optional<std::array<double, 4>> bounds; ///< x0, y0, x1, y1 [m]: overrides the scenario's
-  double margin_m = 3.0;                       ///< no scenario, no bounds: the drive's extent + this
-  std::vector<std::string> nodes;              ///< empty: every node of the survey
-  std::optional<std::filesystem::path> truth;  ///< node,x_m,y_m[,z_m]: scoring only
+  std::optional<Scenario> scenario;             ///< the floor plan (bounds, walls, map); never its nodes
+  std::optional<std::array<double, 4>> bounds;  ///< x0, y0, x1, y1 [m]: overrides the scenario's
+  double margin_m = 3.0;                        ///< no scenario, no bounds: the drive's extent + this
+  std::vector<std::string> nodes;               ///< empty: every node of the survey
+  std::optional<std::filesystem::path> truth;   ///< node,x_m,y_m[,z_m]: scoring only
   locate::LocateOptions options;
   double curve_step_m = 2.0;
 };
@@ -107,7 +107,8 @@ struct LocateReport {
 /// few (the survey's line), a grid over the memory limit (grid_m), a map that does not cover the bounds.
 LocateReport run_locate(const LocateRequest& request);
 /// One node's JSON object of locate.json.
-nlohmann::json locate_json(const NodeLocation& node, const locate::LocateOptions& options, const std::optional<Vec3>& truth);
+nlohmann::json locate_json(const NodeLocation& node, const locate::LocateOptions& options,
+                           const std::optional<Vec3>& truth);
 
 /// A drive simulated in episode `index` of a scenario's worlds: a random walk of path_m through the floor
 /// plan from the robot's start (a new heading every 2-6 m and at every contact), a packet from the sought

@@ -17,11 +17,10 @@
 // depend on the height, so 7 statistics are kept per cell and only 5 per cell and height.
 // Bins are queued by add() and folded into the statistics cell-major in tiles (flush()), so the
 // statistics stream through the cache once per batch rather than once per bin.
+#include <Eigen/Core>
 #include <cstdint>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "rftaxis/core/vec.hpp"
 #include "rftaxis/locate/radio_prior.hpp"
@@ -123,7 +122,7 @@ struct Posterior {
 struct RadioEstimate {
   Eigen::Vector4d theta = Eigen::Vector4d::Zero();
   Eigen::Vector4d theta_sd = Eigen::Vector4d::Zero();  ///< marginal posterior sd (Student-t)
-  double sigma_db = 0.0;  ///< sqrt(E[sigma^2])
+  double sigma_db = 0.0;                               ///< sqrt(E[sigma^2])
 };
 
 class Belief {
