@@ -6,6 +6,7 @@
 #include <cmath>
 #include <fstream>
 #include <iostream>
+#include <limits>
 #include <set>
 #include <sstream>
 
@@ -62,6 +63,14 @@ Override parse_override(const std::string& text) {
 
 namespace {
 
+// "[x0, x1] x [y0, y1] m", the area a map's cells cover.
+std::string map_extent(const world::GridGeometry& g) {
+  std::ostringstream os;
+  os << "covering [" << g.origin_m.x() << ", " << g.max_m().x() << "] x [" << g.origin_m.y() << ", " << g.max_m().y()
+     << "] m";
+  return os.str();
+}
+
 // world.map: a ROS map_server map (io::read_map_file). Its blocked cells' outline blocks the robot;
 // its occupied cells' outline becomes radio walls of half world.map_loss_db each, so a ray through
 // a run of occupied cells loses map_loss_db once (world/grid_edges.hpp). The file is found relative
@@ -85,7 +94,31 @@ void read_map(const MapReader& w, Scenario& s) {
   w.check("map_loss_db", s.world.map_loss_db >= 0.0 && s.world.map_loss_db <= 100.0, "must be in [0, 100] dB");
   const double z_min = s.world.dimensions == 3 ? s.world.bounds_min.z() : -std::numeric_limits<double>::infinity();
   const double z_max = s.world.dimensions == 3 ? s.world.bounds_max.z() : std::numeric_limits<double>::infinity();
-  for (const auto& e : world::obstacle_edges(grid)) s.world.map_outline.push_back({e.from, e.to, z_min, z_max});
+  // Issue 26: the map's outline (the edges of its free space) must lie within world.bounds. Free
+  // cells beyond the bounds are floor the robot can never reach, the sign of a map origin or bounds
+  // that do not match; blocked cells there are harmless (a map padded with unknown cells, as
+  // map_server maps are, still loads: a ray between two points in the box never leaves it). The
+  // slack is the rounding of origin + k x resolution (a few ulp of the largest coordinate), far
+  // below any cell.
+  const world::GridGeometry& g = grid.geometry;
+  const double slack = 8.0 * std::numeric_limits<double>::epsilon() *
+                       (g.origin_m.cwiseAbs().maxCoeff() + g.resolution_m * std::max(g.width, g.height) +
+                        std::max(s.world.bounds_min.head<2>().cwiseAbs().maxCoeff(),
+                                 s.world.bounds_max.head<2>().cwiseAbs().maxCoeff()));
+  Vec2 lo = Vec2::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+  for (const auto& e : world::obstacle_edges(grid)) {
+    s.world.map_outline.push_back({e.from, e.to, z_min, z_max});
+    lo = lo.cwiseMin(e.from).cwiseMin(e.to), hi = hi.cwiseMax(e.from).cwiseMax(e.to);
+  }
+  if (lo.x() < s.world.bounds_min.x() - slack || lo.y() < s.world.bounds_min.y() - slack ||
+      hi.x() > s.world.bounds_max.x() + slack || hi.y() > s.world.bounds_max.y() + slack) {
+    std::ostringstream os;
+    os << "the outline of the map's free cells (" << file.string() << ") spans [" << lo.x() << ", " << hi.x()
+       << "] x [" << lo.y() << ", " << hi.y() << "] m, outside world.bounds [" << s.world.bounds_min.x() << ", "
+       << s.world.bounds_max.x() << "] x [" << s.world.bounds_min.y() << ", " << s.world.bounds_max.y()
+       << "] m: widen the bounds or check the map's origin and resolution";
+    w.fail("map", os.str());
+  }
   for (const auto& e : world::wall_edges(grid)) {
     radio::Wall wall;
     wall.from = e.from, wall.to = e.to, wall.loss_db = 0.5 * s.world.map_loss_db;
@@ -221,9 +254,14 @@ void read_nodes(const MapReader& top, Scenario& s) {
     n.position = nr.vector("position", s.world.dimensions);
     if (!s.world.contains(n.position)) nr.fail("position", "node is outside world.bounds");
     if (s.world.map_grid) {
+      // Issue 26: a node beyond the map is refused too: the map says nothing of its cell, and the
+      // robot counts beyond the map as blocked. Unknown cells will do to extend it.
       const auto& grid = *s.world.map_grid;
       const auto cell = grid.geometry.cell_of(n.position.head<2>());
-      if (grid.geometry.contains(cell) && grid.at(cell) == world::Occupancy::kOccupied)
+      if (!grid.geometry.contains(cell))
+        nr.fail("position", "node is outside world.map (" + s.world.map_file + ", " + map_extent(grid.geometry) +
+                                "): the map must cover every node (unknown cells will do)");
+      if (grid.at(cell) == world::Occupancy::kOccupied)
         nr.fail("position", "node is inside an occupied cell of world.map (" + s.world.map_file + ")");
     }
     n.tx_power_dbm = nr.number("tx_power_dbm", 20.0);
@@ -277,6 +315,22 @@ void read_robot(const MapReader& top, Scenario& s) {
       const double lo = s.world.bounds_min[i], hi = s.world.bounds_max[i];
       const double margin = std::min(robot.radius_m + 0.05, 0.5 * (hi - lo));
       robot.start[i] = std::clamp(robot.start[i], lo + margin, hi - margin);
+    }
+  }
+  if (s.world.map_grid) {
+    // Issue 26: the start against the map's cells, not only its outline: a start deep inside a
+    // blocked region (an unknown area, a thick occupied block, beyond the map) touches no edge of
+    // the outline, so the footprint check alone passed it. A free cell under the centre and a
+    // footprint that crosses no edge put the whole robot on free cells.
+    const world::OccupancyGrid& grid = *s.world.map_grid;
+    const world::CellIndex cell = grid.geometry.cell_of(robot.start.head<2>());
+    if (grid.blocks(cell)) {
+      const std::string what = !grid.geometry.contains(cell)       ? "lies outside world.map (" + map_extent(grid.geometry) + ")"
+                               : grid.at(cell) == world::Occupancy::kOccupied ? "lies in an occupied cell of world.map"
+                                                                              : "lies in an unknown cell of world.map";
+      r.fail("start", std::string(default_start ? "the default start (" : "the start (") + round_trip(robot.start.x()) +
+                          ", " + round_trip(robot.start.y()) + (default_start ? "; robot.start not given) " : ") ") +
+                          what + " (" + s.world.map_file + "): the robot must start on a free cell");
     }
   }
   if (!floor.free(robot.start))

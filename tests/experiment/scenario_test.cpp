@@ -1,7 +1,11 @@
 // Scenario files: every shipped example loads; bad input is rejected with file, line, key, reason.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
+#include <cmath>
 #include <filesystem>
+#include <fstream>
 
 #include "rftaxis/core/error.hpp"
 #include "rftaxis/experiment/monte_carlo.hpp"
@@ -178,6 +182,74 @@ TEST(Scenario, AMissingMapFileIsTheScenariosWorldMapLine) {
   EXPECT_EQ(e.line(), 5);
   EXPECT_EQ(e.key(), "world.map");
   EXPECT_NE(e.reason().find("cannot open map file"), std::string::npos) << e.reason();
+}
+
+// Issue 26, the map against the world. A 10 m x 10 m map_server map at 0.5 m (origin (0, 0)), free
+// but for a thick occupied block [6, 8] x [6, 8] and an unknown one [0, 2] x [8, 10], both 4 cells
+// across, so a robot of radius 0.2 m at their centres touches no edge of the outline. pad_x_m more
+// metres of unknown cells extend it to the right (a padded map).
+std::filesystem::path write_map(const std::string& name, double pad_x_m = 0.0) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("rftaxis_scenario_map_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  constexpr double kRes = 0.5;
+  const int w = static_cast<int>(std::lround((10.0 + pad_x_m) / kRes)), h = 20;
+  std::ofstream pgm(dir / (name + ".pgm"), std::ios::binary);
+  pgm << "P5\n" << w << " " << h << "\n255\n";
+  for (int row = h - 1; row >= 0; --row)  // the image's top row is the map's last
+    for (int x = 0; x < w; ++x) {
+      const double cx = (x + 0.5) * kRes, cy = (row + 0.5) * kRes;
+      const bool occupied = cx > 6 && cx < 8 && cy > 6 && cy < 8;
+      const bool unknown = (cx < 2 && cy > 8) || cx > 10;
+      pgm.put(static_cast<char>(occupied ? 0 : unknown ? 128 : 254));
+    }
+  const std::filesystem::path yaml = dir / (name + ".yaml");
+  std::ofstream(yaml) << "image: " << name << ".pgm\nresolution: 0.5\norigin: [0.0, 0.0, 0.0]\nnegate: 0\n"
+                      << "occupied_thresh: 0.65\nfree_thresh: 0.196\n";
+  return yaml;
+}
+
+std::string with_map(const std::filesystem::path& map, const std::string& bounds = "min: [0, 0], max: [10, 10]") {
+  std::string yaml = kMinimal;
+  yaml.replace(yaml.find("min: [0, 0], max: [10, 10]"), 26, bounds);
+  return yaml.replace(yaml.find("radio:"), 0, "  map: " + map.string() + "\n");
+}
+
+TEST(Scenario, AMapWhoseFreeCellsLieOutsideTheBoundsIsRefused) {
+  const std::filesystem::path map = write_map("plain");
+  EXPECT_NO_THROW(parse_scenario(with_map(map), "test.yaml"));
+  // The bounds 2 m short of the map's free floor on the right: refused at the map's line.
+  const ConfigError e = expect_error(with_map(map, "min: [0, 0], max: [8, 10]"));
+  EXPECT_EQ(e.file(), "test.yaml");
+  EXPECT_EQ(e.line(), 5);
+  EXPECT_EQ(e.key(), "world.map");
+  EXPECT_NE(e.reason().find("outside world.bounds"), std::string::npos) << e.reason();
+  // A map padded beyond the bounds with unknown cells loads: nothing there is floor.
+  EXPECT_NO_THROW(parse_scenario(with_map(write_map("padded", 4.0)), "test.yaml"));
+}
+
+TEST(Scenario, TheStartIsCheckedAgainstTheMapsCells) {
+  const std::string yaml = with_map(write_map("plain"));
+  EXPECT_NO_THROW(parse_scenario(yaml, "test.yaml", {{"robot.start", "[4, 4]"}}));
+  // Centres of the occupied and the unknown block, 1 m from any edge of the outline.
+  for (const auto& [start, what] : {std::pair{"[7, 7]", "occupied cell"}, std::pair{"[1, 9]", "unknown cell"}}) {
+    const ConfigError e = expect_error(yaml, {{"robot.start", start}});
+    EXPECT_EQ(e.key(), "robot.start") << start;
+    EXPECT_NE(e.reason().find(what), std::string::npos) << e.reason();
+  }
+  // Beyond the map (the bounds reach further than the map, the map's free cells inside them).
+  const ConfigError e = expect_error(with_map(write_map("plain"), "min: [-3, 0], max: [10, 10]"), {{"robot.start", "[-1.5, 5]"}});
+  EXPECT_EQ(e.key(), "robot.start");
+  EXPECT_NE(e.reason().find("outside world.map"), std::string::npos) << e.reason();
+}
+
+TEST(Scenario, ANodeOutsideTheMapIsRefused) {
+  const std::string yaml = with_map(write_map("plain"), "min: [-3, 0], max: [10, 10]");
+  EXPECT_NO_THROW(parse_scenario(yaml, "test.yaml", {{"robot.start", "[4, 4]"}}));
+  const ConfigError e = expect_error(yaml, {{"robot.start", "[4, 4]"}, {"nodes.0.position", "[-1.5, 5]"}});
+  EXPECT_EQ(e.key(), "nodes[0].position");
+  EXPECT_NE(e.reason().find("outside world.map"), std::string::npos) << e.reason();
+  const ConfigError occupied = expect_error(yaml, {{"robot.start", "[4, 4]"}, {"nodes.0.position", "[7, 7]"}});
+  EXPECT_NE(occupied.reason().find("occupied cell"), std::string::npos) << occupied.reason();
 }
 
 }  // namespace
