@@ -480,8 +480,8 @@ void read_objective(const MapReader& top, Scenario& s) {
 
 }  // namespace
 
-Scenario parse_scenario(const std::string& yaml, const std::string& source,
-                        const std::vector<Override>& overrides) {
+Scenario parse_scenario(const std::string& yaml, const std::string& source, const std::vector<Override>& overrides,
+                        SurveyFieldCache* survey_cache) {
   detail::Source src{source, {}};
   YAML::Node root;
   try {
@@ -518,7 +518,7 @@ Scenario parse_scenario(const std::string& yaml, const std::string& source,
   read_world(top, s);
   read_radio(top, s);
   read_nodes(top, s);
-  if (s.survey) detail::attach_survey_fields(top.map("radio").map("survey"), s);
+  if (s.survey) detail::attach_survey_fields(top.map("radio").map("survey"), s, survey_cache);
   read_robot(top, s);
   read_taxis(top, s);
   read_objective(top, s);

@@ -1,10 +1,12 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <sstream>
 
 #include "rftaxis/calibrate/law_fit.hpp"
 #include "rftaxis/calibrate/semivariogram.hpp"
 #include "rftaxis/calibrate/survey.hpp"
+#include "rftaxis/experiment/field_survey.hpp"
 #include "rftaxis/experiment/survey_field.hpp"
 #include "rftaxis/io/survey_csv.hpp"
 #include "survey_field_reader.hpp"
@@ -40,13 +42,24 @@ std::filesystem::path beside(const Scenario& s, const std::string& name) {
   return file;
 }
 
-}  // namespace
-
-void attach_survey_fields(const MapReader& r, Scenario& s) {
+// Everything build_fields reads besides the files' bytes: equal keys, equal fields.
+std::string cache_key(const Scenario& s, const std::filesystem::path& survey_file, const std::filesystem::path& nodes_file) {
   const SurveyFieldSpec& spec = *s.survey;
-  const auto survey_file = beside(s, spec.file), nodes_file = beside(s, spec.nodes_file);
-  if (!std::filesystem::exists(survey_file)) r.fail("file", "no such file: " + survey_file.string());
-  if (!std::filesystem::exists(nodes_file)) r.fail("nodes", "no such file: " + nodes_file.string());
+  std::ostringstream k;
+  k << survey_file.string() << '\n' << nodes_file.string() << '\n' << spec.neighbours << ' ' << round_trip(spec.grid_m)
+    << ' ' << round_trip(spec.reference_distance_m) << ' ' << round_trip(spec.min_distance_m) << ' '
+    << round_trip(spec.max_lag_m) << ' ' << round_trip(spec.bin_width_m) << '\n';
+  for (int i = 0; i < 2; ++i) k << round_trip(s.world.bounds_min[i]) << ' ' << round_trip(s.world.bounds_max[i]) << ' ';
+  for (const auto& n : s.channel.nodes)
+    k << '\n' << n.name << ' ' << round_trip(n.position.x()) << ' ' << round_trip(n.position.y()) << ' '
+      << round_trip(n.position.z());
+  return k.str();
+}
+
+SurveyFieldCache::Entry build_fields(const MapReader& r, const Scenario& s, const std::filesystem::path& survey_file,
+                                     const std::filesystem::path& nodes_file) {
+  const SurveyFieldSpec& spec = *s.survey;
+  SurveyFieldCache::Entry out;
   const io::SurveyCsv csv = io::read_survey_csv(survey_file);
   const auto positions = io::read_node_positions_csv(nodes_file);
   for (const auto& row : csv.rows)
@@ -60,7 +73,7 @@ void attach_survey_fields(const MapReader& r, Scenario& s) {
   for (std::size_t i = 0; i < s.channel.nodes.size(); ++i) {
     const auto& n = s.channel.nodes[i];
     if (std::find(csv.nodes.begin(), csv.nodes.end(), n.name) == csv.nodes.end()) {
-      s.notes.push_back("radio.survey: node '" + n.name + "' is not in " + survey_file.string() +
+      out.notes.push_back("radio.survey: node '" + n.name + "' is not in " + survey_file.string() +
                         ": its field is the synthetic model (path loss, walls, shadowing, fading)");
       continue;
     }
@@ -89,8 +102,7 @@ void attach_survey_fields(const MapReader& r, Scenario& s) {
   grid.min = s.world.bounds_min.head<2>();
   grid.max = s.world.bounds_max.head<2>();
   grid.cell_m = spec.grid_m;
-  s.channel.measured.assign(s.channel.nodes.size(), nullptr);
-  s.survey_nodes.clear();
+  out.measured.assign(s.channel.nodes.size(), nullptr);
   for (std::size_t k = 0; k < survey.nodes.size(); ++k) {
     const auto& node = survey.nodes[k];
     const auto pr = calibrate::node_problem(node, law);
@@ -105,10 +117,51 @@ void attach_survey_fields(const MapReader& r, Scenario& s) {
     radio::LocalKriging kriging(where, std::vector<double>(fit.residuals.data(), fit.residuals.data() + fit.residuals.size()),
                                 {v.model.sigma_db(), v.model.range_m, v.model.nugget_sd_db()}, {spec.neighbours, 0.0});
     auto field = std::make_shared<const radio::MeasuredField>(ml, std::move(kriging), grid);
-    s.channel.measured[scenario_index[k]] = field;
-    s.survey_nodes.push_back({node.name, node.readings.size(), fit.beta[0], fit.beta[1], v.model.sigma_db(), v.model.range_m,
-                              v.model.nugget_sd_db(), field});
+    out.measured[scenario_index[k]] = field;
+    out.nodes.push_back({node.name, node.readings.size(), fit.beta[0], fit.beta[1], v.model.sigma_db(), v.model.range_m,
+                         v.model.nugget_sd_db(), field});
   }
+  return out;
+}
+
+}  // namespace
+
+void attach_survey_fields(const MapReader& r, Scenario& s, SurveyFieldCache* cache) {
+  const SurveyFieldSpec& spec = *s.survey;
+  const auto survey_file = beside(s, spec.file), nodes_file = beside(s, spec.nodes_file);
+  if (!std::filesystem::exists(survey_file)) r.fail("file", "no such file: " + survey_file.string());
+  if (!std::filesystem::exists(nodes_file)) r.fail("nodes", "no such file: " + nodes_file.string());
+  const auto build = [&] { return build_fields(r, s, survey_file, nodes_file); };
+  const std::shared_ptr<const SurveyFieldCache::Entry> entry =
+      cache ? cache->get(cache_key(s, survey_file, nodes_file), build)
+            : std::make_shared<const SurveyFieldCache::Entry>(build());
+  s.channel.measured = entry->measured;
+  s.survey_nodes = entry->nodes;
+  s.notes.insert(s.notes.end(), entry->notes.begin(), entry->notes.end());
 }
 
 }  // namespace rftaxis::experiment::detail
+
+namespace rftaxis::experiment {
+
+std::shared_ptr<const SurveyFieldCache::Entry> SurveyFieldCache::get(const std::string& key,
+                                                                     const std::function<Entry()>& build) {
+  std::lock_guard lock(mutex_);
+  auto& slot = entries_[key];
+  if (!slot) {
+    try {
+      slot = std::make_shared<const Entry>(build());
+    } catch (...) {
+      entries_.erase(key);
+      throw;
+    }
+  }
+  return slot;
+}
+
+std::size_t SurveyFieldCache::builds() const {
+  std::lock_guard lock(mutex_);
+  return entries_.size();
+}
+
+}  // namespace rftaxis::experiment

@@ -10,6 +10,7 @@ namespace rftaxis::experiment::detail {
 SurveyFieldSpec read_survey_spec(const MapReader& survey);
 /// Fits and kriges every scenario node the survey has; sets s.channel.measured and s.survey_nodes.
 /// `survey` is radio.survey's reader (for the lines of errors).
-void attach_survey_fields(const MapReader& survey, Scenario& s);
+/// With a cache, fields built for the same inputs before are shared, not rebuilt.
+void attach_survey_fields(const MapReader& survey, Scenario& s, SurveyFieldCache* cache = nullptr);
 
 }  // namespace rftaxis::experiment::detail

@@ -73,7 +73,9 @@ std::vector<std::string> read_values(const MapReader& m) {
   r.check("step", step > 0.0, "must be > 0");
   if (to < from) r.fail("to", "empty axis: to < from");
   const double n = std::floor((to - from) / step + 1e-9);
-  r.check("step", n < 1e6, "gives more than a million values");
+  if (!(n < static_cast<double>(kMaxSweepPoints)))
+    r.fail("step", "gives " + range_value(n + 1) + " values, more than the " + std::to_string(kMaxSweepPoints) +
+                       " points a sweep may have");
   for (double i = 0; i <= n; ++i) out.push_back(range_value(from + i * step));
   return out;
 }
@@ -106,7 +108,8 @@ std::vector<Override> SweepSpec::point_overrides(std::size_t p) const {
 Scenario SweepSpec::point_scenario(std::size_t p) const {
   std::vector<Override> all = base_overrides;
   for (auto& o : point_overrides(p)) all.push_back(std::move(o));
-  return base_file.empty() ? default_scenario(all) : parse_scenario(base_text, base_file, all);
+  return base_file.empty() ? parse_scenario(default_scenario_yaml(), "<built-in default>", all, survey_cache.get())
+                           : parse_scenario(base_text, base_file, all, survey_cache.get());
 }
 
 std::vector<std::string> SweepSpec::columns() const {
@@ -217,10 +220,24 @@ SweepSpec parse_sweep_spec(const std::string& yaml, const std::string& file) {
     for (const auto& row : axis.values)
       for (const auto& v : row) axis.numeric = axis.numeric && is_number(v);
     spec.axes.push_back(std::move(axis));
+    // Issue 26: the size before any point is loaded (each axis has at most kMaxSweepPoints values,
+    // so the product checked axis by axis cannot overflow).
+    if (spec.point_count() > kMaxSweepPoints) {
+      std::string product;
+      for (const auto& ax : spec.axes) product += (product.empty() ? "" : " x ") + std::to_string(ax.values.size());
+      a.fail(a.has("zip") ? "zip" : "key", "the sweep has " + std::to_string(spec.point_count()) + " points (" + product +
+                                               "), more than the " + std::to_string(kMaxSweepPoints) + " it may have");
+    }
   }
+  if (spec.episode_count() > kMaxSweepEpisodes)
+    top.fail("runs", std::to_string(spec.point_count()) + " points x " + std::to_string(spec.runs) + " runs = " +
+                         std::to_string(spec.episode_count()) + " episodes, more than the " +
+                         std::to_string(kMaxSweepEpisodes) + " a sweep may run");
   // The seed: given, or the base scenario's.
-  const Scenario base = spec.base_file.empty() ? default_scenario(spec.base_overrides)
-                                               : parse_scenario(spec.base_text, spec.base_file, spec.base_overrides);
+  const Scenario base = spec.base_file.empty()
+                            ? parse_scenario(default_scenario_yaml(), "<built-in default>", spec.base_overrides,
+                                             spec.survey_cache.get())
+                            : parse_scenario(spec.base_text, spec.base_file, spec.base_overrides, spec.survey_cache.get());
   const double seed = top.number("seed", static_cast<double>(base.seed));
   top.check("seed", seed >= 0.0 && seed == std::floor(seed) && seed < 9.007199254740992e15,
             "must be a non-negative integer");

@@ -115,6 +115,79 @@ TEST(SweepSpec, AnAxisEveryPointIgnoresIsRefusedOneSomeIgnoreIsNoted) {
   EXPECT_EQ(used.point_count(), 2U);
 }
 
+// Issue 26: points x runs bounded with the count, before any point is loaded (a spec of a million
+// points loaded every one of them to check it, and the engine and journal allocated for them all).
+// Each spec's first point is invalid too (taxis.algorithm: warp): the size is what is reported.
+TEST(SweepSpec, ItsSizeIsBoundedBeforeAnyPointIsLoaded) {
+  try {
+    (void)parse_sweep_spec("runs: 1\naxes:\n  - {key: taxis.algorithm, values: [warp]}\n"
+                           "  - {key: radio.noise_sigma_db, range: {from: 0, to: 999, step: 1}}\n"
+                           "  - {key: radio.quantization_db, range: {from: 0, to: 999, step: 1}}\n",
+                           "<test>");
+    ADD_FAILURE() << "a sweep of 1e6 points was accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.key(), "axes[2].key");
+    EXPECT_EQ(e.line(), 5);
+    EXPECT_NE(e.reason().find("1000000 points (1 x 1000 x 1000), more than the " + std::to_string(kMaxSweepPoints)),
+              std::string::npos)
+        << e.what();
+  }
+  try {
+    (void)parse_sweep_spec("runs: 100000000\naxes:\n  - {key: taxis.algorithm, values: [warp, fdsa]}\n", "<test>");
+    ADD_FAILURE() << "a sweep of 2e8 episodes was accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.key(), "runs");
+    EXPECT_EQ(e.line(), 1);
+    EXPECT_NE(e.reason().find("2 points x 100000000 runs = 200000000 episodes, more than the " +
+                              std::to_string(kMaxSweepEpisodes)),
+              std::string::npos)
+        << e.what();
+  }
+  // At the bound itself it is accepted (the built-in scenario's points are valid).
+  const SweepSpec at = parse_sweep_spec("runs: " + std::to_string(kMaxSweepEpisodes / 2) +
+                                            "\naxes:\n  - {key: taxis.algorithm, values: [fdsa, spsa]}\n",
+                                        "<test>");
+  EXPECT_EQ(at.episode_count(), kMaxSweepEpisodes);
+}
+
+// Issue 26: a survey-backed base scenario was read and kriged once per point (and again when the
+// engine loaded the point): now once per distinct survey input. A straight survey of one node.
+TEST(SweepSpec, ASurveyBackedScenarioIsReadOncePerSurvey) {
+  const fs::path dir = fresh_dir("survey");
+  fs::create_directories(dir);
+  std::string csv = "x_m,y_m,z_m,node,rssi_dbm,time_s\n";
+  for (int i = 0; i <= 90; ++i)
+    for (const double y : {1.0, 1.3}) {
+      const double x = 0.1 * i, d = std::hypot(x - 5.0, y - 4.0, 1.0);
+      csv += std::to_string(x) + "," + std::to_string(y) + ",1,a," +
+             std::to_string(-40.0 - 20.0 * std::log10(d) + 2.0 * std::sin(1.7 * x)) + "," +
+             std::to_string(i + (y - 1.0)) + "\n";
+    }
+  std::ofstream(dir / "s.csv") << csv;
+  std::ofstream(dir / "n.csv") << "node,x_m,y_m,z_m\na,5,4,2\n";
+  std::ofstream(dir / "base.yaml") << "world: {bounds: {min: [0, 0], max: [10, 8]}}\n"
+                                      "radio:\n  survey: {file: s.csv, nodes: n.csv, grid_m: 0.2}\n"
+                                      "nodes:\n  - {name: a, position: [5, 4]}\nrobot: {start: [1, 7]}\n";
+  const SweepSpec s = parse_sweep_spec(
+      "scenario: base.yaml\nruns: 1\naxes:\n  - {key: robot.speed_mps, values: [0.3, 0.4, 0.5]}\n"
+      "  - {key: radio.survey.grid_m, values: [0.2, 0.25]}\n",
+      (dir / "spec.yaml").string());
+  ASSERT_EQ(s.point_count(), 6u);
+  // Points 0, 2, 4 share grid_m 0.2 (and the base scenario's load); 1, 3, 5 grid_m 0.25.
+  EXPECT_EQ(s.survey_cache->builds(), 2u);
+  const Scenario p0 = s.point_scenario(0), p1 = s.point_scenario(1), p4 = s.point_scenario(4);
+  ASSERT_NE(p0.channel.measured.at(0), nullptr);
+  EXPECT_EQ(p0.channel.measured[0].get(), p4.channel.measured.at(0).get());
+  EXPECT_EQ(p0.survey_nodes.at(0).field.get(), p0.channel.measured[0].get());
+  EXPECT_NE(p0.channel.measured[0].get(), p1.channel.measured.at(0).get());
+  EXPECT_EQ(p1.channel.measured[0]->grid().cell_m, 0.25);
+  // The engine's copy of the spec shares the cache: running a unit builds nothing new.
+  const SweepEngine engine(s);
+  (void)engine.run_unit(5);
+  EXPECT_EQ(s.survey_cache->builds(), 2u);
+  fs::remove_all(dir);
+}
+
 TEST(EpisodeCodec, RoundTripsEveryFieldExactly) {
   EpisodeResult r;
   r.index = 17, r.seed = 0xfedcba9876543210ULL, r.success = true, r.final_error_m = 0.1 + 0.2;

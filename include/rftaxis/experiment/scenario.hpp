@@ -142,9 +142,10 @@ Override parse_override(const std::string& text);
 
 /// Reads, overrides and validates a scenario. Throws rftaxis::ConfigError(file, line, key, reason).
 Scenario load_scenario(const std::filesystem::path& file, const std::vector<Override>& overrides = {});
-/// Same, from YAML text; `source` names it in errors.
+/// Same, from YAML text; `source` names it in errors. With a `survey_cache`, radio.survey's fields
+/// come from it when an earlier load built the same ones (a sweep's points).
 Scenario parse_scenario(const std::string& yaml, const std::string& source,
-                        const std::vector<Override>& overrides = {});
+                        const std::vector<Override>& overrides = {}, SurveyFieldCache* survey_cache = nullptr);
 /// The built-in default scenario (an office with walls, shadowing and multipath, ground robot).
 Scenario default_scenario(const std::vector<Override>& overrides = {});
 const std::string& default_scenario_yaml();

@@ -18,7 +18,11 @@
 //
 // Every reading must lie within world.bounds (x, y), and a scenario node's position must be the
 // survey's node position (x, y within 1 cm): otherwise a ConfigError.
+#include <cstddef>
+#include <functional>
+#include <map>
 #include <memory>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -44,6 +48,29 @@ struct SurveyFieldNode {
   double p0_dbm = 0, exponent = 0;
   double sigma_db = 0, correlation_m = 0, nugget_db = 0;
   std::shared_ptr<const radio::MeasuredField> field;
+};
+
+/// The measured fields radio.survey builds, kept across the loads of one sweep (issue 26: a sweep
+/// over a survey-backed scenario read and kriged the survey once per point, twice over). Entries are
+/// keyed by everything the fields depend on (the survey and node files' paths, radio.survey's
+/// numbers, world.bounds, the scenario's nodes), so points that change any of it get their own.
+/// The files are assumed not to change while it lives (a sweep hashes them into its identity).
+/// Thread-safe; an entry is built once, under the lock.
+class SurveyFieldCache {
+ public:
+  struct Entry {
+    std::vector<std::shared_ptr<const radio::MeasuredField>> measured;  ///< per scenario node (null: synthetic)
+    std::vector<SurveyFieldNode> nodes;                                 ///< Scenario::survey_nodes
+    std::vector<std::string> notes;                                     ///< the load's notes on the survey
+  };
+  /// The entry of `key`, from `build` the first time (an exception leaves no entry).
+  std::shared_ptr<const Entry> get(const std::string& key, const std::function<Entry()>& build);
+  /// How many entries were built (a survey read and kriged).
+  std::size_t builds() const;
+
+ private:
+  mutable std::mutex mutex_;
+  std::map<std::string, std::shared_ptr<const Entry>> entries_;
 };
 
 }  // namespace rftaxis::experiment

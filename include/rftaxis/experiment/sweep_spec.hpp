@@ -6,6 +6,7 @@
 // point's episode k is exactly episode k of `simulate --scenario BASE --set ... --seed SEED`.
 #include <cstdint>
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -22,6 +23,13 @@ struct SweepAxis {
   bool numeric = false;
 };
 
+/// The largest sweep (issue 26), checked before anything is allocated for its points or episodes:
+/// each point is loaded once to check it and keeps its scenario and floor while the sweep runs, and
+/// each episode takes a journal line (~250 bytes), 8 bytes of index and, at the end, its point's
+/// statistics (runs values each). 1e5 points, 1e7 episodes: a journal of ~2.5 GB.
+inline constexpr std::uint64_t kMaxSweepPoints = 100'000;
+inline constexpr std::uint64_t kMaxSweepEpisodes = 10'000'000;
+
 struct SweepSpec {
   std::string file;                      ///< where the spec was read from
   std::string text;                      ///< the spec's bytes (hashed into the provenance)
@@ -35,6 +43,9 @@ struct SweepSpec {
   /// ignored by taxis.algorithm=ALG" (with "(at N of M points)" when not at all of them). Not part
   /// of the identity.
   std::vector<std::string> notes;
+  /// radio.survey's fields, shared by every point that reads the same survey for the same nodes and
+  /// world: read and kriged once, not once per point (copies of the spec share it).
+  std::shared_ptr<SurveyFieldCache> survey_cache = std::make_shared<SurveyFieldCache>();
 
   std::size_t point_count() const;
   std::uint64_t episode_count() const { return runs * point_count(); }
@@ -51,7 +62,8 @@ struct SweepSpec {
   std::string identity() const;
 };
 
-/// Reads and validates a spec: strict keys, non-empty axes, no key twice, runs >= 1, every point's
+/// Reads and validates a spec: strict keys, non-empty axes, no key twice, runs >= 1, at most
+/// kMaxSweepPoints points and kMaxSweepEpisodes episodes (before any point is loaded), every point's
 /// scenario valid, and no axis key that every point's algorithm ignores (identical points). Throws
 /// ConfigError naming the spec file, line and key.
 SweepSpec load_sweep_spec(const std::filesystem::path& file);
