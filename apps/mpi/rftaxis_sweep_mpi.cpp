@@ -35,8 +35,7 @@ int run_rank(const cli::SweepOptions& o, int rank) {
   std::unique_ptr<experiment::SweepJournal> journal;
   if (rank == 0 && status == 0) {
     try {
-      journal =
-          std::make_unique<experiment::SweepJournal>(o.out_dir, cli::sweep_identity_hash(*spec), spec->episode_count());
+      journal = cli::open_sweep_journal(*spec, o);
     } catch (const ConfigError& e) {
       status = 2, message = e.what();
     } catch (const std::exception& e) {

@@ -328,7 +328,23 @@ std::string SweepOptions::command_line() const {
   return c;
 }
 
-std::string sweep_identity_hash(const SweepSpec& spec) { return experiment::sha256_hex(spec.identity()); }
+// The build: a resumed sweep must run the same code as the episodes it already holds (issue 26).
+constexpr const char* kBuild = "rftaxis " RFTAXIS_VERSION " " RFTAXIS_GIT_DESCRIBE;
+
+std::string sweep_identity_hash(const SweepSpec& spec) {
+  return experiment::sha256_hex(spec.identity() + "build " + kBuild + "\n");
+}
+
+std::vector<experiment::SweepIdentityItem> sweep_identity_items(const SweepSpec& spec) {
+  std::vector<experiment::SweepIdentityItem> items{{"the build", kBuild}};
+  for (auto& item : spec.identity_items()) items.push_back(std::move(item));
+  return items;
+}
+
+std::unique_ptr<experiment::SweepJournal> open_sweep_journal(const SweepSpec& spec, const SweepOptions& o) {
+  return std::make_unique<experiment::SweepJournal>(o.out_dir, sweep_identity_hash(spec), spec.episode_count(),
+                                                    sweep_identity_items(spec));
+}
 
 void finalise_sweep(const SweepSpec& spec, const experiment::SweepJournal& journal, const SweepOptions& o) {
   Finaliser(spec, o).run(journal);
@@ -357,7 +373,8 @@ void SweepProgress::step() {
 int run_sweep(const SweepOptions& o) {
   const SweepSpec spec = experiment::load_sweep_spec(o.spec_file);
   print_sweep_notes(spec);
-  experiment::SweepJournal journal(o.out_dir, sweep_identity_hash(spec), spec.episode_count());
+  const std::unique_ptr<experiment::SweepJournal> opened = open_sweep_journal(spec, o);
+  experiment::SweepJournal& journal = *opened;
   report_opened_journal(journal, o);
   SweepProgress progress(journal.done_count(), journal.units(), o.quiet);
   experiment::LocalWorkSource source(journal, [&](std::uint64_t) { progress.step(); });

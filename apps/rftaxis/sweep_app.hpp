@@ -3,7 +3,9 @@
 // the journal, and the final files written once every episode is in.
 #include <CLI/CLI.hpp>
 #include <filesystem>
+#include <memory>
 #include <string>
+#include <vector>
 
 #include "rftaxis/experiment/sweep.hpp"
 
@@ -20,8 +22,14 @@ struct SweepOptions {
   std::string command_line() const;
 };
 
-/// The spec's identity hash: what a journal is checked against.
+/// The spec's identity hash: what a journal is checked against (the spec's identity and the build's
+/// version and `git describe`).
 std::string sweep_identity_hash(const experiment::SweepSpec& spec);
+/// What that hash covers that can change outside the spec, by name: the build, the base scenario
+/// and every file the points read (a refusal to resume names the one that changed).
+std::vector<experiment::SweepIdentityItem> sweep_identity_items(const experiment::SweepSpec& spec);
+/// The output folder's journal for this spec (its hash, units and items).
+std::unique_ptr<experiment::SweepJournal> open_sweep_journal(const experiment::SweepSpec& spec, const SweepOptions& o);
 
 /// Writes the final files into out_dir from a complete journal, each through a temporary file and a
 /// rename: episodes.csv (one row per episode, in point/episode order), summary.json and summary.csv

@@ -89,6 +89,8 @@ void read_map(const MapReader& w, Scenario& s) {
     throw ConfigError(e.file(), e.line(), e.key(), e.reason() + " (the map of " + w.key_path("map") + " in " + s.source + ")");
   }
   s.world.map_file = name;
+  s.inputs.push_back(file);
+  s.inputs.push_back(io::read_map_yaml(file).image_file);
   s.world.map_resolution_m = grid.geometry.resolution_m;
   s.world.map_loss_db = w.number("map_loss_db", 6.0);
   w.check("map_loss_db", s.world.map_loss_db >= 0.0 && s.world.map_loss_db <= 100.0, "must be in [0, 100] dB");

@@ -131,6 +131,8 @@ void attach_survey_fields(const MapReader& r, Scenario& s, SurveyFieldCache* cac
   const auto survey_file = beside(s, spec.file), nodes_file = beside(s, spec.nodes_file);
   if (!std::filesystem::exists(survey_file)) r.fail("file", "no such file: " + survey_file.string());
   if (!std::filesystem::exists(nodes_file)) r.fail("nodes", "no such file: " + nodes_file.string());
+  s.inputs.push_back(survey_file);
+  s.inputs.push_back(nodes_file);
   const auto build = [&] { return build_fields(r, s, survey_file, nodes_file); };
   const std::shared_ptr<const SurveyFieldCache::Entry> entry =
       cache ? cache->get(cache_key(s, survey_file, nodes_file), build)

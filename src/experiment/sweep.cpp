@@ -71,6 +71,40 @@ T parse_as(std::string_view s) {
   return v;
 }
 
+// A file written beside, synced and renamed into place: it appears whole or not at all.
+void write_atomically(const std::filesystem::path& file, const std::string& bytes) {
+  const std::filesystem::path tmp = file.string() + ".tmp";
+  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  if (fd < 0) fail_errno("cannot create", tmp);
+  write_all(fd, bytes, tmp);
+  if (::fsync(fd) != 0) fail_errno("cannot sync", tmp);
+  ::close(fd);
+  std::filesystem::rename(tmp, file);
+  sync_dir(file.parent_path());
+}
+
+std::string identity_file_text(const std::vector<SweepIdentityItem>& items) {
+  std::string text;
+  for (const auto& item : items) text += item.name + "\t" + item.value + "\n";
+  return text;
+}
+
+// What differs between the items an output folder recorded (identity.txt) and this sweep's: "NAME
+// (VALUE then, VALUE now)" for each name both have, joined by "; " (empty: none found).
+std::string changed_items(const std::filesystem::path& recorded, const std::vector<SweepIdentityItem>& now) {
+  std::ifstream in(recorded, std::ios::binary);
+  std::string line, out;
+  while (std::getline(in, line)) {
+    const std::size_t tab = line.rfind('\t');
+    if (tab == std::string::npos) continue;
+    const std::string name = line.substr(0, tab), then = line.substr(tab + 1);
+    for (const auto& item : now)
+      if (item.name == name && item.value != then)
+        out += (out.empty() ? "" : "; ") + name + " (" + then + " then, " + item.value + " now)";
+  }
+  return out;
+}
+
 }  // namespace
 
 std::string sha256_hex(const std::string& bytes) {
@@ -124,22 +158,18 @@ EpisodeResult decode_episode(const std::string& text) {
 
 // ---- journal ----
 
-SweepJournal::SweepJournal(const std::filesystem::path& dir, const std::string& spec_hash, std::uint64_t units)
+SweepJournal::SweepJournal(const std::filesystem::path& dir, const std::string& spec_hash, std::uint64_t units,
+                           const std::vector<SweepIdentityItem>& items)
     : file_(dir / "journal.txt"), offsets_(units, 0) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec) throw Error("cannot create " + dir.string() + ": " + ec.message());
   const std::string header = std::string(kJournalMagic) + " " + spec_hash + " " + std::to_string(units) + "\n";
+  const std::filesystem::path identity_file = dir / "identity.txt";
   if (!std::filesystem::exists(file_)) {
-    // The header appears atomically: written beside, synced, renamed.
-    const std::filesystem::path tmp = dir / "journal.txt.tmp";
-    const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    if (fd < 0) fail_errno("cannot create", tmp);
-    write_all(fd, header, tmp);
-    if (::fsync(fd) != 0) fail_errno("cannot sync", tmp);
-    ::close(fd);
-    std::filesystem::rename(tmp, file_);
-    sync_dir(dir);
+    // The items first, then the header, each atomically: a journal always has its items beside it.
+    write_atomically(identity_file, identity_file_text(items));
+    write_atomically(file_, header);
   }
   // One writer per output folder: a second sweep on it (or a rank orphaned by a killed mpirun)
   // would interleave its lines with ours.
@@ -152,12 +182,19 @@ SweepJournal::SweepJournal(const std::filesystem::path& dir, const std::string& 
   std::string line;
   if (!std::getline(in, line) || line + "\n" != header) {
     const bool ours = line.rfind(kJournalMagic, 0) == 0;
+    // Issue 26: say which input file (or the build) changed, where the folder recorded them.
+    const std::string changed = ours ? changed_items(identity_file, items) : "";
+    ::close(fd_);  // and its lock: the destructor does not run for a constructor that throws
+    fd_ = -1;
     throw ConfigError(
         file_.string(), 1, "<output>",
-        ours ? "this output folder holds the results of a different sweep (spec or base scenario changed: journal " +
-                   line.substr(std::strlen(kJournalMagic)) + ", this spec " + spec_hash + " " + std::to_string(units) +
-                   "); use another --out, or delete the folder to start over"
-             : "not a sweep journal; use another --out");
+        !ours ? "not a sweep journal; use another --out"
+        : !changed.empty()
+            ? "this output folder holds the results of a different sweep: changed since it began: " + changed +
+                  "; use another --out, or delete the folder to start over"
+            : "this output folder holds the results of a different sweep (spec or base scenario changed: journal " +
+                  line.substr(std::strlen(kJournalMagic)) + ", this spec " + spec_hash + " " + std::to_string(units) +
+                  "); use another --out, or delete the folder to start over");
   }
   std::uint64_t at = header.size();
   while (std::getline(in, line)) {

@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "rftaxis/core/error.hpp"
+#include "rftaxis/experiment/sweep.hpp"
 #include "yaml_reader.hpp"
 
 namespace rftaxis::experiment {
@@ -125,6 +126,8 @@ std::string SweepSpec::identity() const {
   o << "rftaxis sweep v1\nbase " << (base_file.empty() ? "<built-in default>" : "file") << "\n"
     << (base_file.empty() ? default_scenario_yaml() : base_text) << "\nruns " << runs << "\nseed " << seed << "\n";
   for (const auto& s : base_overrides) o << "set " << s.path << "=" << s.value << "\n";
+  // The files the points read, by their bytes (a changed map or survey is another sweep).
+  for (const auto& in : inputs) o << "input " << in.sha256 << "\n";
   for (const auto& a : axes) {
     o << "axis";
     for (const auto& k : a.keys) o << " " << k;
@@ -135,6 +138,14 @@ std::string SweepSpec::identity() const {
     }
   }
   return o.str();
+}
+
+std::vector<SweepIdentityItem> SweepSpec::identity_items() const {
+  std::vector<SweepIdentityItem> out;
+  if (!base_file.empty())
+    out.push_back({std::filesystem::absolute(base_file).lexically_normal().string(), sha256_hex(base_text)});
+  for (const auto& in : inputs) out.push_back({in.file.string(), in.sha256});
+  return out;
 }
 
 SweepSpec parse_sweep_spec(const std::string& yaml, const std::string& file) {
@@ -252,9 +263,18 @@ SweepSpec parse_sweep_spec(const std::string& yaml, const std::string& file) {
   const auto covers = [](const std::string& ignored_key, const std::string& key) {
     return key == ignored_key || key.rfind(ignored_key + ".", 0) == 0;
   };
+  std::vector<std::filesystem::path> inputs;  // every file the points read, once each, in order
+  const auto note_inputs = [&](const Scenario& s) {
+    for (const auto& f : s.inputs) {
+      const std::filesystem::path abs = std::filesystem::absolute(f).lexically_normal();
+      if (std::find(inputs.begin(), inputs.end(), abs) == inputs.end()) inputs.push_back(abs);
+    }
+  };
+  note_inputs(base);
   for (std::size_t p = 0; p < spec.point_count(); ++p) {
     try {
       const Scenario point = spec.point_scenario(p);
+      note_inputs(point);
       const std::string algorithm = to_string(point.taxis.algorithm);
       for (const auto& key : point.taxis.ignored) ++ignored[{key, algorithm}];
       for (const auto& note : point.notes)
@@ -283,6 +303,13 @@ SweepSpec parse_sweep_spec(const std::string& yaml, const std::string& file) {
                         axis_keys[k].key + " is ignored by every point (taxis.algorithm=" + algorithms +
                             "): its values would give identical points; sweep it with an algorithm that uses it");
     }
+  for (const auto& f : inputs) {
+    std::ifstream in(f, std::ios::binary);
+    if (!in) throw ConfigError(f.string(), 0, "<file>", "cannot read a file the sweep's scenario reads");
+    std::stringstream bytes;
+    bytes << in.rdbuf();
+    spec.inputs.push_back({f, sha256_hex(bytes.str())});
+  }
   spec.notes = load_notes;
   for (const auto& [key_algorithm, points] : ignored) {
     std::string note = key_algorithm.first + " is ignored by taxis.algorithm=" + key_algorithm.second;

@@ -91,6 +91,29 @@ rc=$?
 [[ $rc -eq 2 ]] && grep -q "different sweep" "$work/changed.log" && pass "changed spec refused (exit 2)" \
   || { fail "changed spec: rc $rc"; cat "$work/changed.log"; }
 
+# Issue 26: a file the scenario reads (here its map's image) changed since the sweep began: refused,
+# exit 2, naming the file; the build is recorded beside the journal; put back, the sweep resumes.
+mkdir -p "$work/mapped"
+map_pgm() {  # map_pgm OCCUPIED_X: a 10 m x 8 m map at 0.5 m, free but for one cell of row 14
+  { printf 'P5\n20 16\n255\n'
+    for row in $(seq 15 -1 0); do for x in $(seq 0 19); do
+      if [[ $row -eq 14 && $x -eq $1 ]]; then printf '\000'; else printf '\376'; fi; done; done; } >"$work/mapped/m.pgm"
+}
+map_pgm 18
+printf 'image: m.pgm\nresolution: 0.5\norigin: [0.0, 0.0, 0.0]\n' >"$work/mapped/m.yaml"
+printf 'world: {bounds: {min: [0, 0], max: [10, 8]}, map: m.yaml}\nradio: {fading: {model: none}}\nnodes: [{name: a, position: [8, 6]}]\nrobot: {start: [2, 2]}\ntaxis: {iterations: 10}\n' >"$work/mapped/base.yaml"
+printf 'scenario: base.yaml\nruns: 2\naxes: [{key: radio.noise_sigma_db, values: [1, 2]}]\n' >"$work/mapped/spec.yaml"
+mapped() { "$bin" sweep "$work/mapped/spec.yaml" --out "$work/mapped/out" --quiet --no-figures >"$work/mapped.log" 2>&1; }
+if mapped && grep -q "^the build	rftaxis " "$work/mapped/out/identity.txt" && grep -qF "$work/mapped/m.pgm	" "$work/mapped/out/identity.txt"
+then pass "identity.txt records the build and the map's image"; else fail "map sweep or identity.txt"; cat "$work/mapped.log" "$work/mapped/out/identity.txt"; fi
+map_pgm 17
+mapped
+rc=$?
+[[ $rc -eq 2 ]] && grep -qF "changed since it began: $work/mapped/m.pgm (" "$work/mapped.log" && pass "changed map image refused (exit 2, naming it)" \
+  || { fail "changed map image: rc $rc"; cat "$work/mapped.log"; }
+map_pgm 18
+mapped && pass "map put back: the sweep resumes" || { fail "map put back: rc $?"; cat "$work/mapped.log"; }
+
 # Common random numbers: point 3 (chemotaxis, noise 3 dB) is simulate's run of that scenario.
 "$bin" simulate --scenario "$src/examples/open_space.yaml" --set taxis.iterations=80 --set taxis.algorithm=chemotaxis \
   --set radio.noise_sigma_db=3 --runs 6 --seed 7 --quiet --episodes "$work/simulate.csv" >/dev/null 2>&1

@@ -248,6 +248,75 @@ TEST(SweepJournal, KeepsWhatFinishedCutsATornTailRefusesAnotherSpec) {
   fs::remove_all(dir);
 }
 
+// Issue 26: a resumed sweep merged old and new episodes when a file the scenario reads changed.
+// A base scenario with a map (YAML + PGM) and a survey (CSV + node CSV): each file's bytes are in
+// the identity, and a journal of the old identity refuses the new one naming the changed file.
+TEST(SweepSpec, TheFilesItsScenarioReadsAreInItsIdentity) {
+  const fs::path dir = fresh_dir("inputs");
+  fs::create_directories(dir);
+  std::string csv = "x_m,y_m,z_m,node,rssi_dbm,time_s\n";
+  for (int i = 0; i <= 90; ++i)
+    for (const double y : {1.0, 1.3}) {
+      const double x = 0.1 * i, d = std::hypot(x - 5.0, y - 4.0, 1.0);
+      csv += std::to_string(x) + "," + std::to_string(y) + ",1,a," + std::to_string(-40.0 - 20.0 * std::log10(d)) +
+             "," + std::to_string(i + (y - 1.0)) + "\n";
+    }
+  std::ofstream(dir / "s.csv") << csv;
+  std::ofstream(dir / "n.csv") << "node,x_m,y_m,z_m\na,5,4,2\n";
+  // A 10 m x 8 m map at 0.5 m, free but for an occupied cell at (8.25, 6.25).
+  const auto write_pgm = [&](int occupied_x) {
+    std::ofstream pgm(dir / "m.pgm", std::ios::binary);
+    pgm << "P5\n20 16\n255\n";
+    for (int row = 15; row >= 0; --row)
+      for (int x = 0; x < 20; ++x) pgm.put(static_cast<char>(row == 12 && x == occupied_x ? 0 : 254));
+  };
+  write_pgm(16);
+  std::ofstream(dir / "m.yaml") << "image: m.pgm\nresolution: 0.5\norigin: [0.0, 0.0, 0.0]\n";
+  std::ofstream(dir / "base.yaml") << "world: {bounds: {min: [0, 0], max: [10, 8]}, map: m.yaml}\n"
+                                      "radio:\n  survey: {file: s.csv, nodes: n.csv, grid_m: 0.5}\n"
+                                      "nodes:\n  - {name: a, position: [5, 4]}\nrobot: {start: [1, 7]}\n";
+  const std::string text = "scenario: base.yaml\nruns: 2\naxes:\n  - {key: robot.speed_mps, values: [0.3, 0.4]}\n";
+  const auto spec = [&] { return parse_sweep_spec(text, (dir / "spec.yaml").string()); };
+  const SweepSpec before = spec();
+  std::vector<std::string> files;
+  for (const auto& in : before.inputs) files.push_back(in.file.filename().string());
+  EXPECT_EQ(files, (std::vector<std::string>{"m.yaml", "m.pgm", "s.csv", "n.csv"}));
+  EXPECT_EQ(spec().identity(), before.identity());
+  const fs::path out = dir / "out";
+  (void)SweepJournal(out, sha256_hex(before.identity()), before.episode_count(), before.identity_items());
+  // Change each file in turn (and put it back): another identity, and the journal names the file.
+  const auto refused_naming = [&](const std::string& name) {
+    const SweepSpec after = spec();
+    EXPECT_NE(after.identity(), before.identity()) << name;
+    try {
+      (void)SweepJournal(out, sha256_hex(after.identity()), after.episode_count(), after.identity_items());
+      ADD_FAILURE() << "a sweep whose " << name << " changed was resumed";
+    } catch (const ConfigError& e) {
+      EXPECT_EQ(e.key(), "<output>");
+      EXPECT_NE(e.reason().find("changed since it began: " + (dir / name).string() + " ("), std::string::npos)
+          << e.what();
+      for (const auto& other : files)
+        if (other != name) EXPECT_EQ(e.reason().find(other), std::string::npos) << "only " << name << " changed: " << e.what();
+    }
+  };
+  write_pgm(17);
+  refused_naming("m.pgm");
+  write_pgm(16);
+  std::ofstream(dir / "m.yaml", std::ios::app) << "negate: 0\n";
+  refused_naming("m.yaml");
+  std::ofstream(dir / "m.yaml", std::ios::trunc) << "image: m.pgm\nresolution: 0.5\norigin: [0.0, 0.0, 0.0]\n";
+  std::ofstream(dir / "s.csv", std::ios::trunc) << csv + "9.0,2.0,1,a,-60,200\n";
+  refused_naming("s.csv");
+  std::ofstream(dir / "s.csv", std::ios::trunc) << csv;
+  std::ofstream(dir / "n.csv", std::ios::trunc) << "node,x_m,y_m,z_m\na,5,4,2.5\n";
+  refused_naming("n.csv");
+  std::ofstream(dir / "n.csv", std::ios::trunc) << "node,x_m,y_m,z_m\na,5,4,2\n";
+  // Everything back as it was: the same sweep, resumed.
+  EXPECT_EQ(spec().identity(), before.identity());
+  EXPECT_NO_THROW((void)SweepJournal(out, sha256_hex(before.identity()), before.episode_count(), before.identity_items()));
+  fs::remove_all(dir);
+}
+
 TEST(Confidence, NormalQuantileAndWilsonClosedForms) {
   EXPECT_NEAR(normal_quantile(0.975), 1.959963984540054, 1e-12);
   EXPECT_NEAR(normal_quantile(0.001), -3.090232306167813, 1e-11);

@@ -130,6 +130,9 @@ struct Scenario {
   /// What the load decided without an error, to be said (the commands print "note: ..." with the
   /// ignored keys): a scenario node that radio.survey lacks keeps the synthetic model.
   std::vector<std::string> notes;
+  /// Every file the load read besides the scenario's own YAML, in the order read: world.map's YAML
+  /// and image, radio.survey's survey and node files (a sweep hashes them into its identity).
+  std::vector<std::filesystem::path> inputs;
 };
 
 /// One `--set key.path=value` override; value is YAML (`[1, 2]`, `3.5`, `spsa`).

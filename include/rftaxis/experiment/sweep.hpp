@@ -46,8 +46,12 @@ class SweepWorkSource {
 class SweepJournal {
  public:
   /// Opens or creates it for a sweep of `units` units whose identity hashes to `spec_hash`.
-  /// Throws ConfigError (key <output>) when the folder holds another sweep's journal.
-  SweepJournal(const std::filesystem::path& dir, const std::string& spec_hash, std::uint64_t units);
+  /// Throws ConfigError (key <output>) when the folder holds another sweep's journal. `items` (what
+  /// the identity hashes that can change outside the spec: input files, the build) are written
+  /// beside a new journal (DIR/identity.txt, one "NAME<tab>VALUE" a line), and a refusal names
+  /// each one whose value differs from what that file recorded.
+  SweepJournal(const std::filesystem::path& dir, const std::string& spec_hash, std::uint64_t units,
+               const std::vector<SweepIdentityItem>& items = {});
   ~SweepJournal();
   SweepJournal(const SweepJournal&) = delete;
   SweepJournal& operator=(const SweepJournal&) = delete;

@@ -30,6 +30,20 @@ struct SweepAxis {
 inline constexpr std::uint64_t kMaxSweepPoints = 100'000;
 inline constexpr std::uint64_t kMaxSweepEpisodes = 10'000'000;
 
+/// A file a sweep's points read (Scenario::inputs), by its bytes.
+struct SweepInput {
+  std::filesystem::path file;  ///< absolute
+  std::string sha256;          ///< hex SHA-256 of its bytes when the spec was read
+};
+
+/// Something a sweep's identity hashes that can change outside its spec (an input file, the base
+/// scenario, the build): its name and a value (a SHA-256, a version), so that a refusal to resume
+/// can say which one changed.
+struct SweepIdentityItem {
+  std::string name;
+  std::string value;
+};
+
 struct SweepSpec {
   std::string file;                      ///< where the spec was read from
   std::string text;                      ///< the spec's bytes (hashed into the provenance)
@@ -46,6 +60,9 @@ struct SweepSpec {
   /// radio.survey's fields, shared by every point that reads the same survey for the same nodes and
   /// world: read and kriged once, not once per point (copies of the spec share it).
   std::shared_ptr<SurveyFieldCache> survey_cache = std::make_shared<SurveyFieldCache>();
+  /// Every file any point reads (map YAML and image, survey and node CSVs), each once, in the order
+  /// the points first read them, with its hash: part of the identity (issue 26).
+  std::vector<SweepInput> inputs;
 
   std::size_t point_count() const;
   std::uint64_t episode_count() const { return runs * point_count(); }
@@ -58,8 +75,11 @@ struct SweepSpec {
   /// The keys of every axis, flattened (the tidy output's leading columns).
   std::vector<std::string> columns() const;
   /// A canonical description of what the sweep computes (base scenario bytes, overrides, points,
-  /// runs, seed): equal identities produce equal episodes; what a resumed output is checked against.
+  /// runs, seed, the bytes of every input file): equal identities produce equal episodes with the
+  /// same build; what a resumed output is checked against (the CLI adds the build's version).
   std::string identity() const;
+  /// The base scenario and each input by name (absolute path) and SHA-256.
+  std::vector<SweepIdentityItem> identity_items() const;
 };
 
 /// Reads and validates a spec: strict keys, non-empty axes, no key twice, runs >= 1, at most
