@@ -117,6 +117,15 @@ SurveyFieldCache::Entry build_fields(const MapReader& r, const Scenario& s, cons
     radio::LocalKriging kriging(where, std::vector<double>(fit.residuals.data(), fit.residuals.data() + fit.residuals.size()),
                                 {v.model.sigma_db(), v.model.range_m, v.model.nugget_sd_db()}, {spec.neighbours, 0.0});
     auto field = std::make_shared<const radio::MeasuredField>(ml, std::move(kriging), grid);
+    // Issue 26: what the fit and the kriging could not do, said at load, naming the node.
+    if (!v.message.empty())
+      out.notes.push_back("radio.survey: node '" + node.name + "': its residuals' semivariogram is degenerate (" +
+                          v.message + "): kriged with the range held there, " + round_trip(v.model.range_m) +
+                          " m; its field is the fitted law plus that kriging");
+    if (field->failed_points() > 0)
+      out.notes.push_back("radio.survey: node '" + node.name + "': kriging failed at " +
+                          std::to_string(field->failed_points()) + " of " + std::to_string(field->grid_points()) +
+                          " grid points (the system could not be solved): there its field is the fitted law alone");
     out.measured[scenario_index[k]] = field;
     out.nodes.push_back({node.name, node.readings.size(), fit.beta[0], fit.beta[1], v.model.sigma_db(), v.model.range_m,
                          v.model.nugget_sd_db(), field});

@@ -107,8 +107,11 @@ KrigingPrediction LocalKriging::predict(const Vec3& x) const {
   }
   const Eigen::LLT<Eigen::MatrixXd> llt(K);
   const Eigen::VectorXd w = llt.solve(c);
-  const double var = std::max(0.0, s2 - c.dot(w));
-  return {w.dot(y), std::sqrt(var), static_cast<int>(m)};
+  const double mean = w.dot(y), var = std::max(0.0, s2 - c.dot(w));
+  // A failed factorisation (or a non-finite one: LLT reports NaN pivots as success) gives the
+  // prior, flagged, never NaN.
+  if (llt.info() != Eigen::Success || !std::isfinite(mean) || !std::isfinite(var)) return {0.0, cov_.sigma_db, 0, true};
+  return {mean, std::sqrt(var), static_cast<int>(m)};
 }
 
 std::vector<KrigingPrediction> LocalKriging::predict_global(const std::vector<Vec3>& points) const {
@@ -126,6 +129,9 @@ std::vector<KrigingPrediction> LocalKriging::predict_global(const std::vector<Ve
   }
   const Eigen::LLT<Eigen::MatrixXd> llt(K);
   const Eigen::VectorXd alpha = llt.solve(y);
+  if (llt.info() != Eigen::Success || !alpha.allFinite())
+    throw Error("LocalKriging::predict_global: the covariance matrix of " + std::to_string(n) +
+                " sites could not be factorised (not positive definite in floating point)");
   std::vector<KrigingPrediction> out;
   Eigen::VectorXd c(n);
   for (const Vec3& x : points) {

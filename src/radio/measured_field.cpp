@@ -33,6 +33,7 @@ MeasuredField::MeasuredField(const MeasuredLaw& law, LocalKriging kriging, const
       const auto i = static_cast<std::size_t>(iy) * nx_ + ix;
       mean_[i] = static_cast<float>(k.mean_db);
       sd_[i] = static_cast<float>(k.sd_db);
+      failed_points_ += k.failed ? 1 : 0;
     }
 }
 

@@ -10,6 +10,7 @@
 
 #include "rftaxis/calibrate/law_fit.hpp"
 #include "rftaxis/core/error.hpp"
+#include "rftaxis/experiment/field_survey.hpp"
 #include "rftaxis/experiment/monte_carlo.hpp"
 #include "rftaxis/experiment/scenario.hpp"
 
@@ -33,6 +34,21 @@ TEST(SurveyField, TheFlatLoadsSixMeasuredAnchors) {
     EXPECT_DOUBLE_EQ(channel.mean_dbm(i, x), f->law_dbm(x) + f->residual_db(x));
     EXPECT_NEAR(f->law().survey_height_m, 1.3, 1e-12);
   }
+}
+
+// Issue 26: anchor1's residuals give a degenerate semivariogram (the range at its upper bound, 10 x
+// the largest lag: no decorrelation within the lags), which was kriged without a word. The load
+// notes it, naming the node and the range used; the five others fit and say nothing.
+TEST(SurveyField, ADegenerateSemivariogramIsNotedNamingTheNode) {
+  const Scenario s = load_scenario(kRoot / "bench/flat/anchor1.yaml");
+  std::vector<std::string> degenerate;
+  for (const auto& note : s.notes)
+    if (note.find("semivariogram is degenerate") != std::string::npos) degenerate.push_back(note);
+  ASSERT_EQ(degenerate.size(), 1u) << ::testing::PrintToString(s.notes);
+  EXPECT_EQ(degenerate[0].rfind("radio.survey: node 'anchor1': ", 0), 0u) << degenerate[0];
+  EXPECT_NE(degenerate[0].find("range at its bound"), std::string::npos) << degenerate[0];
+  EXPECT_NE(degenerate[0].find(round_trip(s.survey_nodes.at(0).correlation_m) + " m"), std::string::npos) << degenerate[0];
+  for (const auto& note : s.notes) EXPECT_EQ(note.find("kriging failed"), std::string::npos) << note;
 }
 
 // The grid (bilinear, 0.1 m) against kriging at the point, over the surveyed part of the flat.

@@ -3,6 +3,7 @@
 // held-out points, for the global predictor and for the local one (kriging on the k nearest sites
 // is the exact posterior given those sites, so it too is calibrated, only less sharp).
 #include "rftaxis/radio/kriging.hpp"
+#include "rftaxis/radio/measured_field.hpp"
 
 #include <gtest/gtest.h>
 
@@ -122,6 +123,30 @@ TEST(Kriging, LocalOverEverySiteIsTheGlobalPredictor) {
     EXPECT_NEAR(p.mean_db, global[i].mean_db, 1e-8);
     EXPECT_NEAR(p.sd_db, global[i].sd_db, 1e-8);
   }
+}
+
+// Issue 26: a kriging system that cannot be solved was not checked, and its NaN became the plain law
+// silently (MeasuredField's grid). sigma = 1e160 dB is finite but sigma^2 overflows: every entry of
+// the system is infinite and the factorisation's result NaN.
+TEST(Kriging, AnUnsolvableSystemIsThePriorFlaggedNeverNaN) {
+  const ExponentialCovariance cov{1e160, 1.0, 0.0};
+  const std::vector<Vec3> sites = {Vec3(0, 0, 1), Vec3(0.5, 0, 1), Vec3(0, 0.5, 1)};
+  const LocalKriging k(sites, {1.0, 2.0, 3.0}, cov, {8, 0.0});
+  const auto p = k.predict(Vec3(0.2, 0.2, 1));
+  EXPECT_TRUE(p.failed);
+  EXPECT_EQ(p.mean_db, 0.0);
+  EXPECT_EQ(p.sd_db, cov.sigma_db);
+  EXPECT_EQ(p.sites, 0);
+  EXPECT_THROW((void)k.predict_global({Vec3(0.2, 0.2, 1)}), Error);
+  // The grid counts the points where it fell back to the law, so the load can say so.
+  const MeasuredField field({-40.0, 2.0, 1.0, 0.1, Vec3(5, 5, 2), 1.0}, LocalKriging(sites, {1.0, 2.0, 3.0}, cov, {8, 0.0}),
+                            FieldGrid{Vec2(0, 0), Vec2(1, 1), 0.5});
+  EXPECT_EQ(field.grid_points(), 9u);
+  EXPECT_GT(field.failed_points(), 0u);
+  for (const double x : {0.0, 0.25, 0.5, 1.0}) EXPECT_FALSE(std::isnan(field.residual_db(Vec3(x, x, 0)))) << x;
+  // A solvable one flags nothing.
+  const LocalKriging ok(sites, {1.0, 2.0, 3.0}, {4.0, 1.0, 0.0}, {8, 0.0});
+  EXPECT_FALSE(ok.predict(Vec3(0.2, 0.2, 1)).failed);
 }
 
 TEST(Kriging, RejectsBadInput) {

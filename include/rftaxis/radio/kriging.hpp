@@ -41,6 +41,9 @@ struct KrigingPrediction {
   double mean_db = 0.0;  ///< posterior mean of S(x)
   double sd_db = 0.0;    ///< posterior sd of S(x) (the nugget excluded: a new reading adds tau^2)
   int sites = 0;         ///< sites used (0: the prior)
+  /// The kriging system could not be solved (its Cholesky factorisation failed, or the solution is
+  /// not finite): mean_db and sd_db are the prior's (0, sigma), sites 0. Issue 26: it was not checked.
+  bool failed = false;
 };
 
 class LocalKriging {

@@ -53,6 +53,10 @@ class MeasuredField {
   const MeasuredLaw& law() const { return law_; }
   const LocalKriging& kriging() const { return kriging_; }
   const FieldGrid& grid() const { return grid_; }
+  /// Grid points whose kriging failed (KrigingPrediction::failed): there the residual is 0 and its
+  /// sd the prior's, i.e. the fitted law alone. The scenario load notes them per node.
+  std::size_t failed_points() const { return failed_points_; }
+  std::size_t grid_points() const { return mean_.size(); }
 
  private:
   double bilinear(const std::vector<float>& v, const Vec3& x) const;
@@ -61,6 +65,7 @@ class MeasuredField {
   FieldGrid grid_;
   int nx_ = 0, ny_ = 0;
   std::vector<float> mean_, sd_;
+  std::size_t failed_points_ = 0;
 };
 
 }  // namespace rftaxis::radio
