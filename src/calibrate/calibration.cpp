@@ -90,6 +90,8 @@ Calibration calibrate(const Survey& survey, const CalibrationOptions& o) {
     nc.residuals_db.assign(fit.ols.residuals.data(), fit.ols.residuals.data() + fit.ols.residuals.size());
     nc.spatial = spatial_summary(fit, 0, nc.residuals_db);
     nc.bootstrap_used = fit.bootstrap_used;
+    nc.bootstrap_resamples = fit.bootstrap_resamples;
+    nc.bootstrap_draws = fit.bootstrap_draws.empty() ? "" : fit.bootstrap_draws[0];
     BootstrapOptions bo;
     bo.block_m = o.block_m > 0.0 ? o.block_m : auto_block_m(fit.models[0].range_m, survey.path_length_m);
     bo.resamples = o.block_resamples;
@@ -120,6 +122,8 @@ Calibration calibrate(const Survey& survey, const CalibrationOptions& o) {
   const auto blocks = block_bootstrap(reg.problem(), bo, rng);
   c.pooled.block_m = bo.block_m;
   c.pooled.bootstrap_used = fit.bootstrap_used;
+  c.pooled.bootstrap_resamples = fit.bootstrap_resamples;
+  c.pooled.bootstrap_draws = fit.bootstrap_draws;
   c.pooled.exponent = estimate(fit, blocks, k);
   Eigen::Index row = 0;
   for (Eigen::Index g = 0; g < k; ++g) {

@@ -268,6 +268,8 @@ CorrelatedFit CorrelatedRegression::fit(std::uint64_t seed) const {
     });
   for (auto& th : pool) th.join();
   for (const auto& f : star) out.bootstrap_used += f ? 1 : 0;
+  out.bootstrap_resamples = B;
+  for (std::size_t g = 0; g < pairs_.size(); ++g) out.bootstrap_draws.push_back(exact[g] ? "cholesky" : "spectral");
   // t*_k = (beta*_k - beta_hat_k) / sd*_k.
   std::vector<std::vector<double>> tk(static_cast<std::size_t>(p));
   for (auto& f : star)

@@ -22,6 +22,16 @@ nlohmann::json estimate_json(const calibrate::Estimate& e) {
           {"ols_iid", interval_json(e.ols_iid)}};
 }
 
+// The bootstrap-t as run (issue 26): how S* was drawn ("cholesky": exact Gaussian draws; "spectral":
+// the approximate cosine sum used above 3000 sites; "mixed" when groups differ), replicates drawn,
+// kept (refitted) and left out (a replicate whose semivariogram could not be fitted).
+nlohmann::json bootstrap_json(int drawn, int kept, const std::vector<std::string>& draws) {
+  std::string method = drawn == 0 ? "none" : draws.empty() ? "" : draws.front();
+  for (const auto& d : draws)
+    if (d != method) method = "mixed";
+  return {{"method", method}, {"replicates", drawn}, {"kept", kept}, {"left_out", drawn - kept}};
+}
+
 nlohmann::json spatial_json(const calibrate::SpatialSummary& s) {
   const auto& m = s.model;
   nlohmann::json bins = nlohmann::json::array();
@@ -87,7 +97,8 @@ nlohmann::json calibration_json(const calibrate::Calibration& c) {
                      {"spatial", spatial_json(n.spatial)},
                      {"block_m", n.block_m},
                      {"blocks", n.blocks},
-                     {"bootstrap_used", n.bootstrap_used}});
+                     {"bootstrap_used", n.bootstrap_used},
+                     {"bootstrap", bootstrap_json(n.bootstrap_resamples, n.bootstrap_used, {n.bootstrap_draws})}});
   }
   j["nodes"] = nodes;
   nlohmann::json p0 = nlohmann::json::array(), per_node = nlohmann::json::array();
@@ -100,7 +111,9 @@ nlohmann::json calibration_json(const calibrate::Calibration& c) {
                  {"nodes", per_node},
                  {"spatial", spatial_json(c.pooled.pooled)},
                  {"block_m", c.pooled.block_m},
-                 {"bootstrap_used", c.pooled.bootstrap_used}};
+                 {"bootstrap_used", c.pooled.bootstrap_used},
+                 {"bootstrap", bootstrap_json(c.pooled.bootstrap_resamples, c.pooled.bootstrap_used,
+                                              c.pooled.bootstrap_draws)}};
   return j;
 }
 

@@ -15,6 +15,7 @@ expect_in calibrate_table "$work/calibrate.out" "| anchor3 | 719 |"
 expect_in calibrate_pooled "$work/calibrate.out" "## Pooled (one exponent)"
 expect_in calibrate_maximum "$work/calibrate.out" "## Where is the maximum?"
 expect_in calibrate_json "$work/cal/calibration.json" '"effective_readings"'
+expect_in calibrate_json_bootstrap "$work/cal/calibration.json" '"method": "\(cholesky\|spectral\|mixed\|none\)"'
 for f in law_anchor1.png semivariogram_anchor1.png residuals_anchor1.png semivariogram_pooled.png elevation.png; do
   [[ -s "$work/cal/$f" ]] && passes=$((passes + 1)) || { echo "FAIL calibrate figure $f missing"; failures=$((failures + 1)); }
 done

@@ -9,6 +9,7 @@
 #include "rftaxis/calibrate/radio_block.hpp"
 #include "rftaxis/calibrate/residual_stats.hpp"
 #include "rftaxis/core/error.hpp"
+#include "rftaxis/experiment/calibration_run.hpp"
 #include "rftaxis/experiment/scenario.hpp"
 #include "synthetic_survey.hpp"
 
@@ -190,6 +191,38 @@ TEST(RadioBlock, IsAScenarioThatLoadsAndCarriesThePooledFit) {
   ASSERT_TRUE(scenario.channel.shadowing.has_value());
   EXPECT_NEAR(scenario.channel.shadowing->sigma_db, c.pooled.pooled.model.sigma_db(), 1e-3);
   EXPECT_NEAR(scenario.measurement.noise_sigma_db, c.pooled.pooled.model.nugget_sd_db(), 1e-3);
+}
+
+// Issue 26: the bootstrap switches to approximate spectral draws above max_cholesky_sites sites and
+// leaves out replicates it cannot refit, and calibration.json said neither.
+TEST(Bootstrap, SaysHowItDrewAndHowManyReplicatesItKept) {
+  Rng rng(12);
+  testing::PathSpec ps;
+  ps.length_m = 60;
+  ps.step_m = 0.2;
+  const auto stops = testing::robot_path(ps, rng);
+  const Survey s = testing::synthetic_survey(stops, {Vec3(3, 3, 2)}, {}, 1, rng);
+  CorrelatedFitOptions o;
+  o.semivariogram = {0.2, 0.0};
+  o.bootstrap_resamples = 50;
+  const auto exact = CorrelatedRegression(node_problem(s.nodes[0], {}), o).fit(7);
+  EXPECT_EQ(exact.bootstrap_draws, (std::vector<std::string>{"cholesky"}));
+  EXPECT_EQ(exact.bootstrap_resamples, 50);
+  EXPECT_GE(exact.bootstrap_used, 25);
+  EXPECT_LE(exact.bootstrap_used, 50);
+  o.max_cholesky_sites = 10;  // fewer than the survey's sites
+  const auto spectral = CorrelatedRegression(node_problem(s.nodes[0], {}), o).fit(7);
+  EXPECT_EQ(spectral.bootstrap_draws, (std::vector<std::string>{"spectral"}));
+  // calibration.json carries it, per node and pooled.
+  CalibrationOptions co;
+  co.bootstrap_resamples = 50;
+  co.block_resamples = 50;
+  const auto j = experiment::calibration_json(calibrate(s, co));
+  const auto& b = j.at("nodes").at(0).at("bootstrap");
+  EXPECT_EQ(b.at("method"), "cholesky");
+  EXPECT_EQ(b.at("replicates"), 50);
+  EXPECT_EQ(b.at("kept").get<int>() + b.at("left_out").get<int>(), 50);
+  EXPECT_EQ(j.at("pooled").at("bootstrap").at("method"), "cholesky");
 }
 
 }  // namespace

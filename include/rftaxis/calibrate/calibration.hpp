@@ -61,7 +61,9 @@ struct NodeCalibration {
   SpatialSummary spatial;
   double block_m = 0.0;  ///< of the path-block bootstrap
   std::size_t blocks = 0;
-  int bootstrap_used = 0;
+  int bootstrap_used = 0;        ///< bootstrap-t replicates kept (refitted)
+  int bootstrap_resamples = 0;   ///< drawn
+  std::string bootstrap_draws;   ///< "cholesky" (exact) or "spectral" (approximate; above 3000 sites)
   std::vector<double> residuals_db;  ///< per reading, in the node's reading order
   Law law(const LawOptions& options) const;
 };
@@ -75,6 +77,8 @@ struct PooledCalibration {
   SpatialSummary pooled;
   double block_m = 0.0;
   int bootstrap_used = 0;
+  int bootstrap_resamples = 0;
+  std::vector<std::string> bootstrap_draws;  ///< per node (survey order)
 };
 
 struct Calibration {

@@ -26,6 +26,7 @@
 #include <Eigen/Core>
 #include <cstdint>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "rftaxis/calibrate/intervals.hpp"
@@ -57,7 +58,11 @@ struct CorrelatedFit {
   Eigen::MatrixXd covariance;        ///< the sandwich under `models`
   std::vector<Interval> normal;      ///< beta_hat +- z sd
   std::vector<Interval> intervals;   ///< bootstrap-t (= normal when bootstrap_resamples == 0)
-  int bootstrap_used = 0;            ///< replicates whose refit succeeded
+  int bootstrap_used = 0;            ///< replicates whose refit succeeded (the others are left out)
+  int bootstrap_resamples = 0;       ///< replicates drawn (B; 0: no bootstrap)
+  /// How S* was drawn, per group: "cholesky" (exact Gaussian draws) or "spectral" (the cosine sum,
+  /// approximate, above max_cholesky_sites sites); empty without a bootstrap.
+  std::vector<std::string> bootstrap_draws;
   /// Effective number of independent readings per group, n^2 / sum_ij rho_ij (the sample size an
   /// i.i.d. survey would need for the same variance of the mean).
   std::vector<double> effective_readings;
