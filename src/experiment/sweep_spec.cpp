@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "rftaxis/core/error.hpp"
+#include "rftaxis/experiment/sweep.hpp"
 #include "yaml_reader.hpp"
 
 namespace rftaxis::experiment {
@@ -73,7 +74,9 @@ std::vector<std::string> read_values(const MapReader& m) {
   r.check("step", step > 0.0, "must be > 0");
   if (to < from) r.fail("to", "empty axis: to < from");
   const double n = std::floor((to - from) / step + 1e-9);
-  r.check("step", n < 1e6, "gives more than a million values");
+  if (!(n < static_cast<double>(kMaxSweepPoints)))
+    r.fail("step", "gives " + range_value(n + 1) + " values, more than the " + std::to_string(kMaxSweepPoints) +
+                       " points a sweep may have");
   for (double i = 0; i <= n; ++i) out.push_back(range_value(from + i * step));
   return out;
 }
@@ -106,7 +109,8 @@ std::vector<Override> SweepSpec::point_overrides(std::size_t p) const {
 Scenario SweepSpec::point_scenario(std::size_t p) const {
   std::vector<Override> all = base_overrides;
   for (auto& o : point_overrides(p)) all.push_back(std::move(o));
-  return base_file.empty() ? default_scenario(all) : parse_scenario(base_text, base_file, all);
+  return base_file.empty() ? parse_scenario(default_scenario_yaml(), "<built-in default>", all, survey_cache.get())
+                           : parse_scenario(base_text, base_file, all, survey_cache.get());
 }
 
 std::vector<std::string> SweepSpec::columns() const {
@@ -122,6 +126,8 @@ std::string SweepSpec::identity() const {
   o << "rftaxis sweep v1\nbase " << (base_file.empty() ? "<built-in default>" : "file") << "\n"
     << (base_file.empty() ? default_scenario_yaml() : base_text) << "\nruns " << runs << "\nseed " << seed << "\n";
   for (const auto& s : base_overrides) o << "set " << s.path << "=" << s.value << "\n";
+  // The files the points read, by their bytes (a changed map or survey is another sweep).
+  for (const auto& in : inputs) o << "input " << in.sha256 << "\n";
   for (const auto& a : axes) {
     o << "axis";
     for (const auto& k : a.keys) o << " " << k;
@@ -132,6 +138,14 @@ std::string SweepSpec::identity() const {
     }
   }
   return o.str();
+}
+
+std::vector<SweepIdentityItem> SweepSpec::identity_items() const {
+  std::vector<SweepIdentityItem> out;
+  if (!base_file.empty())
+    out.push_back({std::filesystem::absolute(base_file).lexically_normal().string(), sha256_hex(base_text)});
+  for (const auto& in : inputs) out.push_back({in.file.string(), in.sha256});
+  return out;
 }
 
 SweepSpec parse_sweep_spec(const std::string& yaml, const std::string& file) {
@@ -217,10 +231,24 @@ SweepSpec parse_sweep_spec(const std::string& yaml, const std::string& file) {
     for (const auto& row : axis.values)
       for (const auto& v : row) axis.numeric = axis.numeric && is_number(v);
     spec.axes.push_back(std::move(axis));
+    // Issue 26: the size before any point is loaded (each axis has at most kMaxSweepPoints values,
+    // so the product checked axis by axis cannot overflow).
+    if (spec.point_count() > kMaxSweepPoints) {
+      std::string product;
+      for (const auto& ax : spec.axes) product += (product.empty() ? "" : " x ") + std::to_string(ax.values.size());
+      a.fail(a.has("zip") ? "zip" : "key", "the sweep has " + std::to_string(spec.point_count()) + " points (" + product +
+                                               "), more than the " + std::to_string(kMaxSweepPoints) + " it may have");
+    }
   }
+  if (spec.episode_count() > kMaxSweepEpisodes)
+    top.fail("runs", std::to_string(spec.point_count()) + " points x " + std::to_string(spec.runs) + " runs = " +
+                         std::to_string(spec.episode_count()) + " episodes, more than the " +
+                         std::to_string(kMaxSweepEpisodes) + " a sweep may run");
   // The seed: given, or the base scenario's.
-  const Scenario base = spec.base_file.empty() ? default_scenario(spec.base_overrides)
-                                               : parse_scenario(spec.base_text, spec.base_file, spec.base_overrides);
+  const Scenario base = spec.base_file.empty()
+                            ? parse_scenario(default_scenario_yaml(), "<built-in default>", spec.base_overrides,
+                                             spec.survey_cache.get())
+                            : parse_scenario(spec.base_text, spec.base_file, spec.base_overrides, spec.survey_cache.get());
   const double seed = top.number("seed", static_cast<double>(base.seed));
   top.check("seed", seed >= 0.0 && seed == std::floor(seed) && seed < 9.007199254740992e15,
             "must be a non-negative integer");
@@ -235,9 +263,18 @@ SweepSpec parse_sweep_spec(const std::string& yaml, const std::string& file) {
   const auto covers = [](const std::string& ignored_key, const std::string& key) {
     return key == ignored_key || key.rfind(ignored_key + ".", 0) == 0;
   };
+  std::vector<std::filesystem::path> inputs;  // every file the points read, once each, in order
+  const auto note_inputs = [&](const Scenario& s) {
+    for (const auto& f : s.inputs) {
+      const std::filesystem::path abs = std::filesystem::absolute(f).lexically_normal();
+      if (std::find(inputs.begin(), inputs.end(), abs) == inputs.end()) inputs.push_back(abs);
+    }
+  };
+  note_inputs(base);
   for (std::size_t p = 0; p < spec.point_count(); ++p) {
     try {
       const Scenario point = spec.point_scenario(p);
+      note_inputs(point);
       const std::string algorithm = to_string(point.taxis.algorithm);
       for (const auto& key : point.taxis.ignored) ++ignored[{key, algorithm}];
       for (const auto& note : point.notes)
@@ -266,6 +303,13 @@ SweepSpec parse_sweep_spec(const std::string& yaml, const std::string& file) {
                         axis_keys[k].key + " is ignored by every point (taxis.algorithm=" + algorithms +
                             "): its values would give identical points; sweep it with an algorithm that uses it");
     }
+  for (const auto& f : inputs) {
+    std::ifstream in(f, std::ios::binary);
+    if (!in) throw ConfigError(f.string(), 0, "<file>", "cannot read a file the sweep's scenario reads");
+    std::stringstream bytes;
+    bytes << in.rdbuf();
+    spec.inputs.push_back({f, sha256_hex(bytes.str())});
+  }
   spec.notes = load_notes;
   for (const auto& [key_algorithm, points] : ignored) {
     std::string note = key_algorithm.first + " is ignored by taxis.algorithm=" + key_algorithm.second;

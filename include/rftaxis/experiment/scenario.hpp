@@ -130,6 +130,9 @@ struct Scenario {
   /// What the load decided without an error, to be said (the commands print "note: ..." with the
   /// ignored keys): a scenario node that radio.survey lacks keeps the synthetic model.
   std::vector<std::string> notes;
+  /// Every file the load read besides the scenario's own YAML, in the order read: world.map's YAML
+  /// and image, radio.survey's survey and node files (a sweep hashes them into its identity).
+  std::vector<std::filesystem::path> inputs;
 };
 
 /// One `--set key.path=value` override; value is YAML (`[1, 2]`, `3.5`, `spsa`).
@@ -142,9 +145,10 @@ Override parse_override(const std::string& text);
 
 /// Reads, overrides and validates a scenario. Throws rftaxis::ConfigError(file, line, key, reason).
 Scenario load_scenario(const std::filesystem::path& file, const std::vector<Override>& overrides = {});
-/// Same, from YAML text; `source` names it in errors.
+/// Same, from YAML text; `source` names it in errors. With a `survey_cache`, radio.survey's fields
+/// come from it when an earlier load built the same ones (a sweep's points).
 Scenario parse_scenario(const std::string& yaml, const std::string& source,
-                        const std::vector<Override>& overrides = {});
+                        const std::vector<Override>& overrides = {}, SurveyFieldCache* survey_cache = nullptr);
 /// The built-in default scenario (an office with walls, shadowing and multipath, ground robot).
 Scenario default_scenario(const std::vector<Override>& overrides = {});
 const std::string& default_scenario_yaml();
