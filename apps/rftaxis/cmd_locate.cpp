@@ -17,6 +17,7 @@
 #include "commands.hpp"
 #include "rftaxis/core/error.hpp"
 #include "rftaxis/experiment/locate_run.hpp"
+#include "rftaxis/experiment/statistics.hpp"
 #include "rftaxis/io/survey_csv.hpp"
 #include "rftaxis/plot/figure.hpp"
 #include "scenario_options.hpp"
@@ -155,20 +156,16 @@ int run_simulate(const LocateCliOptions& o, const experiment::Scenario& s) {
   draw.random = o.random_node;
   const auto rows = experiment::locate_check(s, o.first_episode, o.simulate, o.path_m, draw, o.locate);
   std::size_t in50 = 0, in90 = 0, within = 0, used = 0;
-  std::vector<double> err, base, r90;
+  experiment::Quantiles err, base, r90;
   double p_within = 0.0;
   for (const auto& r : rows) {
     if (r.readings == 0) continue;
     ++used;
     in50 += r.inside_50, in90 += r.inside_90, within += r.within_radius;
-    err.push_back(r.error_m), base.push_back(r.baseline_error_m), r90.push_back(r.r90_m);
+    err.add(r.error_m), base.add(r.baseline_error_m), r90.add(r.r90_m);
     p_within += r.p_within_radius;
   }
-  const auto median = [](std::vector<double> v) {
-    if (v.empty()) return 0.0;
-    std::sort(v.begin(), v.end());
-    return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
-  };
+  const auto median = [](const experiment::Quantiles& q) { return q.count() > 0 ? q.median() : 0.0; };
   const double n = static_cast<double>(std::max<std::size_t>(used, 1));
   nlohmann::json j = {{"scenario", s.source},
                       {"episodes", rows.size()},
