@@ -23,7 +23,9 @@ std::vector<AlgorithmVariant> bench_algorithms() {
           {"spsa", {{"taxis.algorithm", "spsa"}}, false},
           {"rdsa", {{"taxis.algorithm", "rdsa"}}, false},
           {"chemotaxis", {{"taxis.algorithm", "chemotaxis"}}, false},
-          {"continuous", {{"taxis.algorithm", "continuous"}}, true}};
+          {"continuous", {{"taxis.algorithm", "continuous"}}, true},
+          // search: a ground robot seeking one node (a flying or bridge scenario gives its row n/a)
+          {"search", {{"taxis.algorithm", "search"}}, true}};
 }
 
 std::vector<std::filesystem::path> suite_files(const std::filesystem::path& dir) {
@@ -45,18 +47,20 @@ std::vector<QualityRow> run_quality_suite(const std::vector<std::filesystem::pat
   for (const auto& file : scenarios) {
     for (const auto& variant : bench_algorithms()) {
       if (o.on_row) o.on_row(file.stem().string(), variant.label);
-      const experiment::Scenario s = experiment::load_scenario(file, variant.overrides);
       QualityRow row;
       row.scenario = file.stem().string();
       row.algorithm = variant.label;
-      row.seed = o.seed.value_or(s.seed);
+      row.seed = o.seed.value_or(0);
       row.runs = o.runs;
-      experiment::MonteCarloOptions mc;
-      mc.runs = o.runs;
-      mc.seed = row.seed;
-      mc.threads = o.threads;
       const auto t0 = std::chrono::steady_clock::now();
       try {
+        // A variant the scenario refuses (search on a bridge) is refused at load: inside the try.
+        const experiment::Scenario s = experiment::load_scenario(file, variant.overrides);
+        row.seed = o.seed.value_or(s.seed);
+        experiment::MonteCarloOptions mc;
+        mc.runs = o.runs;
+        mc.seed = row.seed;
+        mc.threads = o.threads;
         const auto m = experiment::run_monte_carlo(s, mc);
         row.success_rate = m.success_rate();
         row.final_error_median_m = m.final_error_m.median();

@@ -10,6 +10,7 @@
 
 #include "rftaxis/core/error.hpp"
 #include "rftaxis/experiment/field_survey.hpp"
+#include "rftaxis/experiment/locate_run.hpp"
 #include "rftaxis/robot/navigating_drive.hpp"
 #include "rftaxis/robot/simulated_robot.hpp"
 #include "rftaxis/world/costmap.hpp"
@@ -31,7 +32,12 @@ std::shared_ptr<const Floor> make_floor(const Scenario& s) {
   world::FloorPlan plan = make_floor_plan(s);
   const double resolution = s.world.map_resolution_m > 0 ? s.world.map_resolution_m : 0.1;
   world::GridPlanner planner(world::make_costmap(plan, resolution, s.robot.radius_m + kNavigationMargin_m));
-  auto floor = std::make_shared<Floor>(Floor{std::move(plan), std::move(planner), {}});
+  auto floor = std::make_shared<Floor>(Floor{std::move(plan), std::move(planner), {}, {}, {}});
+  if (s.taxis.algorithm == TaxisSpec::Algorithm::kSearch) {
+    const LocateFloor known = locate_floor(s);
+    floor->search_grid = locate_grid(known, s.taxis.search.grid_m);
+    floor->search_walls = known.walls;
+  }
   // Every seek node must be reachable: a path from the start to within the success radius.
   const Vec2 start = s.robot.start.head<2>();
   for (std::size_t i = 0; i < s.channel.nodes.size(); ++i) {
@@ -66,6 +72,7 @@ seek::EpisodeOptions episode_options(const Scenario& s, const radio::Channel& ch
     case TaxisSpec::Algorithm::kRdsa: o.algorithm = seek::Algorithm::kRdsa; break;
     case TaxisSpec::Algorithm::kChemotaxis: o.algorithm = seek::Algorithm::kChemotaxis; break;
     case TaxisSpec::Algorithm::kContinuous: o.algorithm = seek::Algorithm::kContinuous; break;
+    case TaxisSpec::Algorithm::kSearch: o.algorithm = seek::Algorithm::kSearch; break;
     default: o.algorithm = seek::Algorithm::kFdsa; break;
   }
   o.linear_fit = s.taxis.estimator == TaxisSpec::Estimator::kLinearFit;
@@ -109,6 +116,21 @@ seek::EpisodeOptions episode_options(const Scenario& s, const radio::Channel& ch
   o.continuous.packet_rate_hz = s.measurement.packet_rate_hz;
   o.continuous.time_budget_s = s.taxis.time_budget_s;
   if (s.taxis.distance_budget_m > 0) o.continuous.max_path_m = s.taxis.distance_budget_m;
+  const SearchSpec& q = s.taxis.search;
+  o.search.level = q.level;
+  o.search.radius_m = q.radius_m > 0 ? q.radius_m : s.success_radius_m;  // the task's radius
+  o.search.replan_m = q.replan_m;
+  o.search.lookahead_m = q.lookahead_m;
+  o.search.hypotheses = q.hypotheses;
+  o.search.ring_m = q.ring_m;
+  o.search.nats_per_metre = q.nats_per_metre;
+  o.search.speed_mps = s.robot.speed_mps;
+  o.search.max_path_m = s.taxis.distance_budget_m > 0 ? s.taxis.distance_budget_m : q.max_path_m;
+  o.search.time_budget_s = s.taxis.time_budget_s;
+  o.search.belief.grid_m = q.grid_m;
+  o.search.belief.bin_m = q.bin_m;
+  o.search.belief.correlation_m = q.correlation_m;
+  o.search.belief.heights_m = q.heights_m;
   return o;
 }
 
@@ -222,7 +244,18 @@ EpisodeResult run_scenario_episode(const Scenario& s, std::uint64_t master_seed,
   }
   robot::NavigatingDrive navigation(robot, floor.planner, navigation_options);
   robot::Drive& drive = navigates(s) ? static_cast<robot::Drive&>(navigation) : robot;
-  const seek::EpisodeSummary summary = seek::run_episode(objective, options, drive, robot, perturbation, observer);
+  seek::SearchMap search_map;
+  search_map.grid = floor.search_grid;
+  search_map.walls = floor.search_walls;
+  search_map.planner = &floor.planner;
+  search_map.map_from_odometry = navigation_options.map_from_odometry;  // its start pose on the map (as amcl's)
+  search_map.reference_z_m = 0.0;  // the belief's heights are above the robot's antenna
+  if (trace) {
+    observer.on_decision = [&](const seek::SearchDecision& d, const locate::Posterior&) { trace->decisions.push_back(d); };
+    observer.on_belief = [&](const locate::Posterior& p) { trace->belief = p; };
+  }
+  const seek::EpisodeSummary summary =
+      seek::run_episode(objective, options, drive, robot, perturbation, observer, &search_map);
   const Vec3 final_position = robot.truth().position;
   // The reported estimate, reached from where the robot stands by its local odometry.
   const Vec3 estimate = s.world.clamp(final_position + to_vec3(summary.estimate - robot.odometry()));

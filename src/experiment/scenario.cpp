@@ -39,6 +39,7 @@ std::string to_string(TaxisSpec::Algorithm a) {
     case TaxisSpec::Algorithm::kRdsa: return "rdsa";
     case TaxisSpec::Algorithm::kChemotaxis: return "chemotaxis";
     case TaxisSpec::Algorithm::kContinuous: return "continuous";
+    case TaxisSpec::Algorithm::kSearch: return "search";
   }
   return "?";
 }
@@ -348,7 +349,7 @@ void read_taxis(const MapReader& top, Scenario& s) {
   const MapReader t = top.map("taxis");
   TaxisSpec& taxis = s.taxis;
   taxis.algorithm = static_cast<TaxisSpec::Algorithm>(
-      t.choice("algorithm", {"fdsa", "spsa", "rdsa", "chemotaxis", "continuous"}, 0));
+      t.choice("algorithm", {"fdsa", "spsa", "rdsa", "chemotaxis", "continuous", "search"}, 0));
   taxis.estimator = static_cast<TaxisSpec::Estimator>(t.choice("estimator", {"central_difference", "linear_fit"}, 0));
   const bool gradient_sa = taxis.algorithm == TaxisSpec::Algorithm::kFdsa ||
                            taxis.algorithm == TaxisSpec::Algorithm::kSpsa ||
@@ -448,6 +449,41 @@ void read_taxis(const MapReader& top, Scenario& s) {
     c.check("follow_limit_m", cs.follow_limit_m > 0.0, "must be > 0 m");
     c.finish();
   }
+  if (taxis.algorithm != TaxisSpec::Algorithm::kSearch) note_ignored("search");
+  {
+    const MapReader c = t.map("search");
+    SearchSpec& ss = taxis.search;
+    ss.level = c.number("level", ss.level);
+    c.check("level", ss.level > 0.0 && ss.level < 1.0, "must be in (0, 1)");
+    ss.radius_m = c.number("radius_m", ss.radius_m);
+    c.check("radius_m", ss.radius_m >= 0.0 && ss.radius_m <= 100.0, "must be in [0, 100] m (0: success_radius_m)");
+    ss.replan_m = c.number("replan_m", ss.replan_m);
+    c.check("replan_m", ss.replan_m >= 0.1 && ss.replan_m <= 100.0, "must be in [0.1, 100] m");
+    ss.lookahead_m = c.number("lookahead_m", ss.lookahead_m);
+    c.check("lookahead_m", ss.lookahead_m >= ss.replan_m && ss.lookahead_m <= 1000.0,
+            "must be in [replan_m, 1000] m");
+    ss.hypotheses = c.integer("hypotheses", ss.hypotheses);
+    c.check("hypotheses", ss.hypotheses >= 2 && ss.hypotheses <= 4096, "must be in [2, 4096]");
+    ss.ring_m = c.number("ring_m", ss.ring_m);
+    c.check("ring_m", ss.ring_m > 0.0 && ss.ring_m <= 1000.0, "must be in (0, 1000] m");
+    ss.nats_per_metre = c.number("nats_per_metre", ss.nats_per_metre);
+    c.check("nats_per_metre", ss.nats_per_metre >= 0.0 && ss.nats_per_metre <= 1000.0, "must be in [0, 1000] nats/m");
+    ss.max_path_m = c.number("max_path_m", ss.max_path_m);
+    c.check("max_path_m", ss.max_path_m > 0.0, "must be > 0 m");
+    ss.grid_m = c.number("grid_m", ss.grid_m);
+    c.check("grid_m", ss.grid_m >= 0.05 && ss.grid_m <= 5.0, "must be in [0.05, 5] m");
+    ss.bin_m = c.number("bin_m", ss.bin_m);
+    c.check("bin_m", ss.bin_m >= 0.05 && ss.bin_m <= 10.0, "must be in [0.05, 10] m");
+    ss.correlation_m = c.number("correlation_m", ss.correlation_m);
+    c.check("correlation_m", ss.correlation_m >= 0.0 && ss.correlation_m <= 100.0, "must be in [0, 100] m (0: every bin counts fully)");
+    if (c.has("heights_m")) ss.heights_m = c.number_list("heights_m");
+    c.check("heights_m", !ss.heights_m.empty() && ss.heights_m.size() <= 64, "must list 1 to 64 heights");
+    for (std::size_t i = 0; i < ss.heights_m.size(); ++i) {
+      c.check("heights_m", ss.heights_m[i] >= -20.0 && ss.heights_m[i] <= 50.0, "heights must be in [-20, 50] m");
+      c.check("heights_m", i == 0 || ss.heights_m[i] > ss.heights_m[i - 1], "heights must increase");
+    }
+    c.finish();
+  }
   t.finish();
 }
 
@@ -524,6 +560,12 @@ Scenario parse_scenario(const std::string& yaml, const std::string& source, cons
   read_robot(top, s);
   read_taxis(top, s);
   read_objective(top, s);
+  if (s.taxis.algorithm == TaxisSpec::Algorithm::kSearch) {
+    if (s.world.dimensions != 2)
+      top.map("taxis").fail("algorithm", "search drives a ground robot (world.dimensions: 2); a flying search is not built yet");
+    if (s.objective.kind != ObjectiveSpec::Kind::kSeek)
+      top.map("taxis").fail("algorithm", "search seeks one node (objective: {seek: NODE}); bridge on the belief is not built yet");
+  }
   s.success_radius_m = top.number("success_radius_m", s.success_radius_m);
   top.check("success_radius_m", s.success_radius_m > 0.0, "must be > 0 m");
   top.finish();

@@ -426,7 +426,7 @@ double Belief::log_evidence(std::size_t c, std::size_t h, double wt, Eigen::Vect
   return -0.5 * log_det - an * std::log(bn);  // + the constant shared by every hypothesis (posterior())
 }
 
-Posterior Belief::posterior_at(double weight) const {
+Posterior Belief::posterior_at(double weight, const std::uint8_t* live) const {
   const double an = prior_a_ + 0.5 * weight * n_;
   const double constant = -0.5 * weight * n_ * std::log(2.0 * std::numbers::pi) + 0.5 * prior_log_det_ +
                           prior_a_ * std::log(prior_b_) + std::lgamma(an) - std::lgamma(prior_a_);
@@ -440,7 +440,9 @@ Posterior Belief::posterior_at(double weight) const {
   p.log_evidence.resize(cells * heights);
   for (std::size_t h = 0; h < heights; ++h)
     for (std::size_t c = 0; c < cells; ++c)
-      p.log_evidence[h * cells + c] = constant + log_evidence(c, h, weight, nullptr, nullptr, nullptr, nullptr);
+      p.log_evidence[h * cells + c] = live != nullptr && live[c] == 0
+                                          ? -std::numeric_limits<double>::infinity()
+                                          : constant + log_evidence(c, h, weight, nullptr, nullptr, nullptr, nullptr);
   const double top = *std::max_element(p.log_evidence.begin(), p.log_evidence.end());
   p.probability.resize(p.log_evidence.size());
   double total = 0.0;
@@ -473,6 +475,17 @@ double Belief::evidence_weight() const {
 Posterior Belief::posterior() {
   flush();
   return posterior(evidence_weight());
+}
+
+Posterior Belief::posterior(std::span<const std::uint8_t> live_cells) {
+  flush();
+  if (live_cells.size() != grid_.size())
+    throw Error("locate: the live cells must cover the grid (" + std::to_string(grid_.size()) + "), got " +
+                std::to_string(live_cells.size()));
+  if (std::none_of(live_cells.begin(), live_cells.end(), [](std::uint8_t v) { return v != 0; }))
+    throw Error("locate: no live cell");
+  last_weight_ = evidence_weight();
+  return posterior_at(last_weight_, live_cells.data());
 }
 
 RadioEstimate Belief::radio_estimate(const world::CellIndex& cell, std::size_t height) {

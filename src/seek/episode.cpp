@@ -283,8 +283,33 @@ EpisodeSummary run_chemotaxis(const Objective& objective, const EpisodeOptions& 
 }  // namespace
 
 EpisodeSummary run_episode(const Objective& objective, const EpisodeOptions& options, robot::Drive& drive,
-                           robot::RssiSource& source, Rng& perturbation_rng, const EpisodeObserver& observer) {
+                           robot::RssiSource& source, Rng& perturbation_rng, const EpisodeObserver& observer,
+                           const SearchMap* search_map) {
   options.validate();
+  if (options.algorithm == Algorithm::kSearch) {
+    const auto* seek = std::get_if<SeekObjective>(&objective);
+    if (seek == nullptr) throw Error("taxis.algorithm: search seeks one node (a bridge objective is not supported yet)");
+    if (search_map == nullptr) throw Error("run_episode: search needs the robot's floor (SearchMap)");
+    SearchObserver search_observer;
+    search_observer.on_position = [&](const VecN& x) {
+      if (observer.on_iterate) observer.on_iterate(0, x);
+    };
+    search_observer.on_reading = observer.on_reading;
+    search_observer.on_decision = observer.on_decision;
+    const SearchResult r = run_search(*seek, options.search, *search_map, drive, source, perturbation_rng, search_observer);
+    if (observer.on_belief) observer.on_belief(r.posterior);
+    EpisodeSummary out;
+    out.iterations = r.decisions;
+    out.packets_used = r.packets_used;
+    out.time_s = r.time_s;
+    out.estimate = r.estimate;
+    out.termination = r.termination;
+    out.arrived = r.arrived;
+    out.uncertainty_m = r.region90_radius_m;
+    out.contacts = r.contacts;
+    out.p_within = r.p_within;
+    return out;
+  }
   if (options.algorithm == Algorithm::kContinuous) {
     const auto r = run_continuous(objective, options.continuous, drive, source, perturbation_rng,
                                   [&](const VecN& x) {

@@ -497,7 +497,7 @@ std::optional<std::vector<Vec2>> GridPlanner::plan(const Vec2& from, const Vec2&
 
 // ---- Dijkstra wavefront ----
 
-std::vector<double> GridPlanner::distances_from(const Vec2& source) const {
+std::vector<double> GridPlanner::distances_from(const Vec2& source, double max_m) const {
   const GridGeometry& geo = costmap_.geometry;
   std::vector<double> dist(geo.size(), kInf);
   const auto start = start_cell(source);
@@ -522,6 +522,7 @@ std::vector<double> GridPlanner::distances_from(const Vec2& source) const {
   while (!heap.empty()) {
     std::pop_heap(heap.begin(), heap.end(), kComesLater);
     const std::int32_t id = heap.back().id;
+    if (heap.back().f * geo.resolution_m > max_m) break;  // every cell left is farther
     heap.pop_back();
     if (done[u(id)] != 0) continue;
     done[u(id)] = 1;
@@ -542,7 +543,7 @@ std::vector<double> GridPlanner::distances_from(const Vec2& source) const {
   }
   for (std::int32_t id = 0; id < static_cast<std::int32_t>(geo.size()); ++id) {
     const std::int32_t p = pid_of(id);
-    if (n_orth[u(p)] >= 0) dist[u(id)] = octile_m(geo.resolution_m, n_orth[u(p)], n_diag[u(p)]);
+    if (done[u(p)] != 0) dist[u(id)] = octile_m(geo.resolution_m, n_orth[u(p)], n_diag[u(p)]);
   }
   return dist;
 }

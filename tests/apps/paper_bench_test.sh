@@ -22,6 +22,7 @@ nonempty() { if [[ -s "$2" ]]; then passes=$((passes + 1)); else fail "$1: $2 mi
 check bench "$bin" bench --runs 4 --quick --threads 2 --suite "$src/bench/scenarios"
 expect_in bench_table "$work/bench.out" "| office_ground | fdsa/linear_fit | 4 |"
 expect_in bench_continuous "$work/bench.out" "| continuous |"
+expect_in bench_search "$work/bench.out" "| search |"
 expect_in bench_quartic "$work/bench.out" "Skewed quartic"
 check bench_json "$bin" bench --runs 2 --quick --json --suite "$src/bench/scenarios" --no-quality
 expect_in bench_json_ratio "$work/bench_json.out" '"fdsa_over_spsa_loss"'

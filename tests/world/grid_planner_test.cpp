@@ -586,6 +586,30 @@ TEST(GridPlanner, DistancesEqualBellmanFordExactly) {
   }
 }
 
+// A wavefront stopped at max_m is exact up to it and +inf beyond (Dijkstra finalises cells in
+// distance order, so stopping when the next one is farther loses nothing nearer).
+TEST(GridPlanner, ABoundedWavefrontIsExactWithinItsBoundAndInfiniteBeyond) {
+  for (std::uint64_t seed = 1; seed <= 60; ++seed) {
+    std::mt19937_64 rng(3000 + seed);
+    const TestGrid g = random_grid(rng, 14, 11);
+    const GridPlanner planner(g.map);
+    const Vec2 source = g.map.geometry.origin_m + Vec2(0.31, 0.27) * g.map.geometry.resolution_m * 10;
+    const auto full = planner.distances_from(source);
+    const double max_m = 4.0 * g.map.geometry.resolution_m;
+    const auto bounded = planner.distances_from(source, max_m);
+    int inside = 0;
+    for (std::size_t i = 0; i < full.size(); ++i) {
+      if (full[i] <= max_m) {
+        EXPECT_EQ(bounded[i], full[i]) << "seed " << seed << " cell " << i;
+        ++inside;
+      } else {
+        EXPECT_EQ(bounded[i], kInf) << "seed " << seed << " cell " << i;
+      }
+    }
+    if (std::any_of(full.begin(), full.end(), [](double d) { return d == 0.0; })) EXPECT_GT(inside, 0);
+  }
+}
+
 TEST(GridPlanner, NearestReachableIsTheNearestFreeCellOfTheSameComponent) {
   int projected = 0;
   for (std::uint64_t seed = 1; seed <= 200; ++seed) {

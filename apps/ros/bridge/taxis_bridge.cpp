@@ -111,6 +111,10 @@ TaxisLoop::TaxisLoop(const std::string& scenario_file, const std::vector<std::st
         "rftaxis_ros drives a ground base in the plane: must be 2, got " + std::to_string(s.world.dimensions));
   if (s.robot.platform != experiment::RobotSpec::Platform::kGround)
     throw ConfigError(scenario_file, 0, "robot.platform", "rftaxis_ros drives a ground base: must be ground");
+  if (s.taxis.algorithm == experiment::TaxisSpec::Algorithm::kSearch)
+    throw ConfigError(scenario_file, 0, "taxis.algorithm",
+                      "search is not available on rftaxis_ros yet (it needs the map frame and a belief topic: "
+                      "issue 24); run it with rftaxis simulate");
   // The loop needs the wavelength and the node indices; the channel's realisation is never used.
   radio::Channel channel = radio::Channel::realize(s.channel, derive_seed(s.seed, Stream::kChannel));
   seek::Objective objective = experiment::make_objective(s, channel);

@@ -15,6 +15,7 @@
 
 #include "rftaxis/experiment/scenario.hpp"
 #include "rftaxis/experiment/statistics.hpp"
+#include "rftaxis/locate/belief.hpp"
 #include "rftaxis/seek/episode.hpp"
 #include "rftaxis/seek/objective.hpp"
 #include "rftaxis/world/floor_plan.hpp"
@@ -87,6 +88,9 @@ struct Trace {
   std::vector<Iterate> iterates;
   std::vector<Sample> samples;
   std::vector<Vec3> contacts;  ///< true positions where a move was stopped
+  /// search: the final belief (map frame = the robot's start pose + odometry), and each decision.
+  std::optional<locate::Posterior> belief;
+  std::vector<seek::SearchDecision> decisions;
   Vec3 optimum = Vec3::Zero();
   Vec3 estimate_true = Vec3::Zero();
 };
@@ -99,6 +103,10 @@ struct Floor {
   /// planner.geodesic_to_disc_m from robot.start to within success_radius_m of each seek node
   /// (make_floor checks them): the episodes' geodesic metric, where their optimum is that node.
   std::vector<std::pair<Vec2, std::optional<double>>> seek_geodesics_m;
+  /// taxis.algorithm search: the belief's grid and the floor plan's walls the robot knows
+  /// (locate_floor: world.bounds, world.walls, world.map's occupied runs).
+  world::GridGeometry search_grid;
+  std::vector<locate::WallSegment> search_walls;
 };
 /// The navigation grid's clearance beyond the robot's radius [m] (covers the grid's own
 /// discretisation, half a cell diagonal, plus a little odometry drift).

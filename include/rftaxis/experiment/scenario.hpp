@@ -84,8 +84,24 @@ struct ContinuousSpec {
   double fit_tolerance_se = 0.1;
 };
 
+/// taxis.search (seek::SearchOptions; docs/search.md): the belief the robot keeps and how it plans.
+struct SearchSpec {
+  double level = 0.9;         ///< declare when P(node within radius_m of the robot) >= level
+  double radius_m = 0.0;      ///< that radius [m] (0: success_radius_m, the task's own)
+  double replan_m = 1.0;      ///< path between decisions
+  double lookahead_m = 6.0;   ///< path of each candidate scored
+  int hypotheses = 32;        ///< drawn from the belief per decision
+  double ring_m = 3.0;        ///< exploration ring around the robot
+  double nats_per_metre = 0.0;  ///< what a metre of expected approach is worth in nats of information
+  double max_path_m = 300.0;  ///< give up after this much path (taxis.distance_budget_m, when set, wins)
+  double grid_m = 0.2;        ///< the belief's cell
+  double bin_m = 0.5;         ///< path per bin of readings
+  double correlation_m = 0.5; ///< the residuals' assumed correlation distance (locate::LocateOptions)
+  std::vector<double> heights_m = {0.0, 0.5, 1.0, 1.5, 2.0, 2.5, 3.0};  ///< the node's height hypotheses
+};
+
 struct TaxisSpec {
-  enum class Algorithm { kFdsa, kSpsa, kRdsa, kChemotaxis, kContinuous };
+  enum class Algorithm { kFdsa, kSpsa, kRdsa, kChemotaxis, kContinuous, kSearch };
   enum class Estimator { kCentralDifference, kLinearFit };
   Algorithm algorithm = Algorithm::kFdsa;
   Estimator estimator = Estimator::kCentralDifference;
@@ -103,6 +119,7 @@ struct TaxisSpec {
   double stop_drift_ratio = 0.5;
   ChemotaxisSpec chemotaxis;
   ContinuousSpec continuous;
+  SearchSpec search;
   std::vector<std::string> ignored;  ///< Keys given that this algorithm does not use (noted on stderr).
 };
 

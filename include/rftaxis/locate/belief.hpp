@@ -19,6 +19,7 @@
 // statistics stream through the cache once per batch rather than once per bin.
 #include <Eigen/Core>
 #include <cstdint>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -139,6 +140,10 @@ class Belief {
   Posterior posterior(double weight);
   /// The posterior at evidence_weight().
   Posterior posterior();
+  /// The same with the hypotheses of cells whose live_cells entry is 0 left out (probability 0):
+  /// a search that has ruled cells out by many nats skips their evidence between full posteriors.
+  /// Throws rftaxis::Error unless live_cells covers the grid with at least one live cell.
+  Posterior posterior(std::span<const std::uint8_t> live_cells);
   /// w: options.weight when set, else N_eff / N of the bins so far (LocateOptions::correlation_m).
   double evidence_weight() const;
   /// The radio law's posterior at one hypothesis (flushes first).
@@ -156,7 +161,7 @@ class Belief {
   // (posterior_at adds them); the law's posterior mean (basis x'), precision and a_n, b_n on request.
   double log_evidence(std::size_t cell, std::size_t height, double weight, Eigen::Vector4d* mean,
                       Eigen::Matrix4d* precision, double* a_n, double* b_n) const;
-  Posterior posterior_at(double weight) const;
+  Posterior posterior_at(double weight, const std::uint8_t* live = nullptr) const;
   world::GridGeometry grid_;
   WallCounter walls_;
   double reference_z_m_ = 0.0;

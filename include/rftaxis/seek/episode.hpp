@@ -17,10 +17,11 @@
 #include "rftaxis/robot/interfaces.hpp"
 #include "rftaxis/seek/continuous.hpp"
 #include "rftaxis/seek/objective.hpp"
+#include "rftaxis/seek/search.hpp"
 
 namespace rftaxis::seek {
 
-enum class Algorithm { kFdsa, kSpsa, kRdsa, kChemotaxis, kContinuous };
+enum class Algorithm { kFdsa, kSpsa, kRdsa, kChemotaxis, kContinuous, kSearch };
 
 struct EpisodeOptions {
   Algorithm algorithm = Algorithm::kFdsa;
@@ -50,6 +51,7 @@ struct EpisodeOptions {
   int stop_window = 0;              ///< SA stopping rule on the robot's own iterates (0 = off; SaOptions)
   double stop_drift_ratio = 0.5;
   ContinuousOptions continuous;
+  SearchOptions search;
   void validate() const;
 };
 
@@ -72,15 +74,24 @@ struct EpisodeSummary {
   double uncertainty_m = 0;   ///< continuous: radius of the estimate
   int rejected_peaks = 0;     ///< continuous: peaks its check rejected
   int contacts = 0;           ///< continuous, chemotaxis: moves its bumper stopped (as it counted them)
+  /// search: P(node within the search's radius of where the robot ended), by its final belief.
+  double p_within = std::numeric_limits<double>::quiet_NaN();
 };
 
 /// Hooks for traces and scoring; all optional.
 struct EpisodeObserver {
   std::function<void(int k, const VecN& iterate_odometry)> on_iterate;
   std::function<void(const robot::RssiReading&, const VecN& odometry)> on_reading;
+  /// search: each decision with the belief it was made on.
+  std::function<void(const SearchDecision&, const locate::Posterior&)> on_decision;
+  /// search: the final belief.
+  std::function<void(const locate::Posterior&)> on_belief;
 };
 
+/// `search_map`: what the robot knows of its floor; required by Algorithm::kSearch (throws
+/// rftaxis::Error without it), unused otherwise.
 EpisodeSummary run_episode(const Objective& objective, const EpisodeOptions& options, robot::Drive& drive,
-                           robot::RssiSource& source, Rng& perturbation_rng, const EpisodeObserver& observer = {});
+                           robot::RssiSource& source, Rng& perturbation_rng, const EpisodeObserver& observer = {},
+                           const SearchMap* search_map = nullptr);
 
 }  // namespace rftaxis::seek

@@ -48,6 +48,7 @@
 // episode of a scenario. A copy gets its own pool; a moved-from planner may only be assigned to or
 // destroyed.
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <span>
@@ -97,8 +98,10 @@ class GridPlanner {
   /// geodesic distance [m] from that cell's centre to every cell centre, indexed by linear();
   /// +inf for blocked and unreachable cells (all +inf for a non-finite source). A distance is
   /// resolution * (n_orthogonal + n_diagonal * sqrt(2)) of the shortest move sequence, computed
-  /// from the integer counts, so it is reproducible bit for bit.
-  std::vector<double> distances_from(const Vec2& source) const;
+  /// from the integer counts, so it is reproducible bit for bit. With `max_m`, the wavefront stops
+  /// there: cells farther than max_m are +inf (those within it are exact, as without it).
+  std::vector<double> distances_from(const Vec2& source,
+                                     double max_m = std::numeric_limits<double>::infinity()) const;
 
   /// The projection rule for a probe point or iterate: p itself when p's cell is free and reachable
   /// from `from`; otherwise the centre of the free cell reachable from `from` nearest (Euclidean) to
