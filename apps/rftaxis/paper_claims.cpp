@@ -1,5 +1,7 @@
 #include "paper_claims.hpp"
 
+#include "paper_rate_claim.hpp"
+
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -8,9 +10,7 @@
 
 #include "bench_quartic.hpp"
 #include "rftaxis/experiment/monte_carlo.hpp"
-#include "rftaxis/experiment/sa_rate.hpp"
 #include "rftaxis/experiment/statistics.hpp"
-#include "rftaxis/optim/convergence.hpp"
 #include "rftaxis/optim/run.hpp"
 #include "rftaxis/optim/test_problems.hpp"
 #include "rftaxis/radio/path_loss.hpp"
@@ -141,37 +141,6 @@ Claim snr_claim(const PathLossField& f, int reps) {
           fmt("same field, |f'| = %.2f dB/m at 5 m, n = 5, R = %.0f, seed 202", f1, reps)};
 }
 
-// Slope of log RMS error vs log k on the noisy quadratic (p = 2, lambda = 1, sigma = 1, n = 1):
-// experiment::measure_sa_rate (shared with tests/optim/sa_rate_test.cpp) gives the slope of
-// log MSE; the RMS error's slope is half of it, and so is its jackknife s.e.
-Claim rate_claim(double alpha, double gamma, double a, double big_a, int runs, int iterations) {
-  experiment::SaRateOptions r;
-  r.sa.gains = optim::GainSchedule{a, big_a, alpha, 1.0, gamma};
-  r.sa.iterations = iterations;
-  r.sa.max_consecutive_holds = 1000000;
-  r.sa.min_packets = 1;
-  r.x0 = Eigen::VectorXd::Constant(2, 2.0);
-  // Checkpoints log-spaced over [iterations/10, iterations].
-  for (int i = 0; i <= 10; ++i)
-    r.checkpoints.push_back(static_cast<int>(std::lround(iterations / 10.0 * std::pow(10.0, i / 10.0))));
-  r.runs = runs;
-  r.seed = 606;
-  r.jackknife_groups = 20;
-  const experiment::SaRateResult m = experiment::measure_sa_rate(r);
-  const double measured = m.slope / 2, se = m.slope_se / 2;
-  const double exact_slope = experiment::log_log_slope(r.checkpoints, experiment::exact_sa_mse(r)) / 2;
-  const auto report = optim::check_convergence(alpha, gamma);
-  const double target = -report.beta / 2;
-  const double tol = std::abs(exact_slope - target) + 4 * se;
-  return {fmt("Rate |x_k - x*| ~ k^(-beta/2), beta = alpha - 2 gamma, at (alpha, gamma) = (%.3g, %.3g)", alpha, gamma) +
-              (std::abs(alpha - 1) < 1e-12 && std::abs(gamma - 1.0 / 6) < 1e-12 ? ": the optimum k^(-1/3)" : ""),
-          fmt("slope %.3f (exact second-moment recursion at this k: %.3f)", target, exact_slope),
-          fmt("slope %.3f (jackknife s.e. %.3f)", measured, se),
-          fmt("|exact - theory| + 4 s.e. = %.3f", tol), std::abs(measured - target) <= tol,
-          fmt("noisy quadratic p = 2, lambda = 1, sigma = 1, CD n = 1, a = %.3g, A = %.3g", a, big_a) +
-              fmt(", %.0f runs, k in [%.0f, %.0f], seed 606", runs, iterations / 10.0, iterations)};
-}
-
 // Student's t quantile with nu degrees of freedom at the probability Phi(z) of the standard
 // normal quantile z: the Cornish-Fisher expansion of Abramowitz & Stegun 26.7.5 to 1/nu^3
 // (error < 0.01 for z = 3, nu >= 9).
@@ -207,9 +176,9 @@ std::vector<Claim> compute_claims(const ClaimsOptions& o) {
   claims.push_back(snr_claim(field, reps));
   say("convergence rates");
   const int runs = o.quick ? 100 : 400, iterations = o.quick ? 1000 : 2000;
-  claims.push_back(rate_claim(1.0, 1.0 / 6.0, 1.0, 0.0, runs, iterations));
-  claims.push_back(rate_claim(0.602, 0.101, 2.0, 10.0, runs, iterations));
-  claims.push_back(rate_claim(0.9, 0.15, 2.0, 10.0, runs, iterations));
+  claims.push_back(rate_claim({1.0, 1.0 / 6.0, 1.0, 0.0, runs, iterations}));
+  claims.push_back(rate_claim({0.602, 0.101, 2.0, 10.0, runs, iterations}));
+  claims.push_back(rate_claim({0.9, 0.15, 2.0, 10.0, runs, iterations}));
 
   const auto room_file = o.root / "tests/data/scenarios/multipath_room.yaml";
   auto room = [&](const std::vector<experiment::Override>& ov) { return experiment::load_scenario(room_file, ov); };

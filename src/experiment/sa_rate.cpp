@@ -1,6 +1,8 @@
 #include "rftaxis/experiment/sa_rate.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include "rftaxis/core/error.hpp"
@@ -119,6 +121,52 @@ std::vector<double> exact_sa_mse(const SaRateOptions& o) {
     }
   }
   return out;
+}
+
+SaRateTheory sa_rate_theory(const SaRateOptions& o) {
+  validate(o);
+  const optim::GainSchedule& g = o.sa.gains;
+  const double beta = g.alpha - 2.0 * g.gamma;
+  SaRateTheory t;
+  t.slope = -beta;
+  t.applies = beta > 0.0;
+  if (!t.applies) t.why_not = "beta = alpha - 2 gamma <= 0: no rate";
+  double s0 = 0.0;
+  for (Eigen::Index i = 0; i < o.x0.size(); ++i) s0 += o.x0(i) * o.x0(i);
+  const auto components = static_cast<double>(o.x0.size());
+  double log_product_q = 0.0;  // ln prod_{j < k} q_j
+  bool product_zero = false;   // a q_j = 0 (a_j lambda = 1): the start is forgotten exactly
+  std::size_t next = 0;
+  for (int k = 0; k < o.sa.iterations && next < o.checkpoints.size(); ++k) {
+    const double qj = (1.0 - g.a_k(k) * o.lambda) * (1.0 - g.a_k(k) * o.lambda);
+    if (qj == 0.0) product_zero = true;
+    else log_product_q += std::log(qj);
+    if (k + 1 != o.checkpoints[next]) continue;
+    ++next;
+    const double kk = k + 1.0, ak = g.a_k(k + 1), hk = g.h_k(k + 1), r = kk / (kk + 1.0 + g.A);
+    const double y_gain = o.lambda * ak / 2.0, y_drift = beta / (2.0 * o.lambda * ak * kk), y = y_gain + y_drift;
+    if (!(y < 0.5) && t.applies) {
+      t.applies = false;
+      t.why_not = "y_k = lambda a_k / 2 + beta / (2 lambda a_k k) = " + std::to_string(y) + " >= 1/2 at k = " +
+                  std::to_string(k + 1) + " (the steps are too small for the rate at this horizon)";
+    }
+    const double dy = -y_gain * g.alpha * r + y_drift * (g.alpha * r - 1.0);
+    const double delta = g.alpha * (1.0 + g.A) / (kk + 1.0 + g.A) - 2.0 * g.gamma / (kk + 1.0) + dy / (1.0 - y);
+    t.first_order = std::max(t.first_order, std::abs(delta));
+    const double b = ak * ak * o.sigma * o.sigma / (2.0 * hk * hk);
+    const double stationary = components * b / (2.0 * o.lambda * ak * (1.0 - y));
+    const double share = product_zero ? 0.0 : std::exp(log_product_q) * s0 / stationary;
+    const double qk = (1.0 - ak * o.lambda) * (1.0 - ak * o.lambda);
+    const double transient = share > 0.0 ? share * (kk * std::abs(std::log(qk)) + beta) : 0.0;
+    t.transient = std::max(t.transient, transient);
+    if (!(share <= 0.05) && t.applies) {
+      t.applies = false;
+      t.why_not = "the start's share of the MSE is " + std::to_string(share) + " > 0.05 at k = " + std::to_string(k + 1) +
+                  " (the transient has not died out)";
+    }
+  }
+  t.bound = t.applies ? 2.0 * t.first_order + t.transient : std::numeric_limits<double>::infinity();
+  return t;
 }
 
 }  // namespace rftaxis::experiment

@@ -3,6 +3,11 @@ add_test(NAME cli.end_to_end COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.s
                                       ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli_out)
 set_tests_properties(cli.end_to_end PROPERTIES TIMEOUT 300)
 add_test(NAME cli.paper_bench COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/paper_bench_test.sh $<TARGET_FILE:rftaxis_cli> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/paper_bench_out)
+# Issue 26, item 5: one full (not --quick) claims check: every claim of `rftaxis paper` at its full
+# size passes: exit 0, no claim FAILS (about 33 s wall with --threads 2 on the 2-core machine, figures included).
+add_test(NAME cli.paper_full COMMAND $<TARGET_FILE:rftaxis_cli> paper --threads 2 --out ${CMAKE_CURRENT_BINARY_DIR}/paper_full_out)
+set_tests_properties(cli.paper_full PROPERTIES TIMEOUT 900
+  FAIL_REGULAR_EXPRESSION "FAILS")
 add_test(NAME cli.one_world COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/one_world_test.sh $<TARGET_FILE:rftaxis_cli>
                                      ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/one_world_out)
 add_test(NAME cli.calibrate COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/calibrate_test.sh $<TARGET_FILE:rftaxis_cli>
@@ -36,3 +41,7 @@ if(RFTAXIS_MPI)
     set_tests_properties(cli.sweep_mpi PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
   endif()
 endif()
+# Issue 26: the rate claims of `rftaxis paper` against a tolerance fixed before the run.
+rftaxis_test(paper_claims_test SOURCES paper_claims_test.cpp ${PROJECT_SOURCE_DIR}/apps/rftaxis/paper_rate_claim.cpp
+  LIBS rftaxis::rftaxis)
+target_include_directories(paper_claims_test PRIVATE ${PROJECT_SOURCE_DIR}/apps/rftaxis)

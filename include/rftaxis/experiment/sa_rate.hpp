@@ -13,6 +13,7 @@
 // pre-asymptotic offset of a finite horizon is computed, not guessed.
 // Used by `rftaxis paper` (claims 4-6) and tests/optim/sa_rate_test.cpp.
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include <Eigen/Core>
@@ -48,6 +49,29 @@ SaRateResult measure_sa_rate(const SaRateOptions& options);
 
 /// sum_i s_k of (*) over the components of x0, at the checkpoints (gains from options.sa.gains).
 std::vector<double> exact_sa_mse(const SaRateOptions& options);
+
+/// What the theory itself says about the slope of log MSE_k on log k over the checkpoints, before
+/// any run: the asymptotic value -beta and a bound on how far a finite horizon may lie from it.
+/// Derivation (docs/paper.md, "The rate claims"): (*) has the quasi-stationary solution
+///   s*_k = b_k / (2 lambda a_k (1 - y_k)),  b_k = a_k^2 sigma^2 / (2 h_k^2),
+///   y_k = lambda a_k / 2 + beta / (2 lambda a_k k)
+/// (s_{k+1} - s_k = -(1 - q_k) s_k + b_k with s ~ k^-beta), whose local slope is
+///   d ln s* / d ln k = -beta + delta_k,
+///   delta_k = alpha (1 + A) / (k + 1 + A) - 2 gamma / (k + 1) + (d y_k / d ln k) / (1 - y_k),
+/// and the transient prod_j q_j s_0, q_j = (1 - lambda a_j)^2, whose share R_k of s_k moves the slope
+/// by at most R_k (k |ln q_k| + beta). The OLS slope over the checkpoints is a positively weighted
+/// mean of local slopes, so |slope - (-beta)| <= bound = 2 max_k |delta_k| + max_k R_k (k |ln q_k| +
+/// beta): twice the first-order terms, for the neglected second order (as the bias claim's "next
+/// Taylor term x2"). The expansion holds where y_k < 1/2 and R_k <= 0.05 at every checkpoint (for
+/// alpha = 1 that needs 2 a lambda > 2 beta); elsewhere `applies` is false and the bound infinite.
+struct SaRateTheory {
+  double slope = 0.0;  ///< -beta = -(alpha - 2 gamma), the slope of log MSE on log k
+  double bound = 0.0;  ///< |finite-horizon slope - slope| <= bound (MSE slope units)
+  double first_order = 0.0, transient = 0.0;  ///< max_k |delta_k|, max_k R_k (k |ln q_k| + beta)
+  bool applies = false;  ///< the expansion holds at every checkpoint
+  std::string why_not;   ///< when it does not: which condition fails, where
+};
+SaRateTheory sa_rate_theory(const SaRateOptions& options);
 
 /// `points` checkpoints log-spaced over [from, to] (rounded, duplicates dropped).
 std::vector<int> log_spaced_checkpoints(int from, int to, int points);
