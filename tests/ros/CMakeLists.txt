@@ -35,6 +35,9 @@ endfunction()
 # runs faster than it: RUN_SERIAL, so that a CPU-heavy test beside them cannot starve the nodes
 # (seen at load average 10: an episode 0.01 s over its limit, a step guard acting once).
 rftaxis_ros_test(ros_e2e_test SOURCES ros_e2e_test.cpp ros_graph.cpp)
+# ... and compares each episode's arrival with the simulator's (rftaxis simulate on the same file).
+target_compile_definitions(ros_e2e_test PRIVATE RFTAXIS_CLI="$<TARGET_FILE:rftaxis_cli>")
+add_dependencies(ros_e2e_test rftaxis_cli)
 gtest_discover_tests(ros_e2e_test TEST_PREFIX "ros_e2e_test." DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60
                      PROPERTIES TIMEOUT 700 FIXTURES_SETUP ros_e2e_bag LABELS ros RUN_SERIAL TRUE ENVIRONMENT "${_ros_env}")
 

@@ -439,6 +439,53 @@ TEST(Controller, StaleInputsGiveZeroTwistAndTheCommandWaits) {
   EXPECT_NEAR(base.pose.x, 1.0, 0.06);
 }
 
+// Issue 26, item 2 (the end-to-end test under CPU load): a move that reaches the end of its
+// segment beside the target is not over. Here the base is pushed 0.9 m sideways 0.1 m before the
+// end of a 2 m move; before, the executor declared it arrived there (its completion looked only along the
+// segment), and rftaxis_ros's final move ended up to a metre from its estimate.
+TEST(Controller, AMoveThatEndsBesideItsTargetIsNotArrived) {
+  for (const bool holonomic : {false, true}) {
+    const double dt = 0.05;
+    CommandExecutor ex(limits(holonomic), dt);
+    SimBase base;
+    double now = 0.0;
+    ex.begin_move(Vec2(2.0, 0.0), base.pose, now);
+    while (ex.busy() && base.pose.x < 1.9 && now < 10.0) base.apply(ex.tick(now, base.pose, true), dt), now += dt;
+    ASSERT_TRUE(ex.busy());
+    base.pose.y += 0.9;  // near the end, a shove across the segment (a cross-track error not taken out)
+    run(ex, base, now, dt);
+    EXPECT_FALSE(ex.outcome().blocked) << ex.outcome().reason;
+    EXPECT_LT((base.pose.position() - Vec2(2.0, 0.0)).norm(), 0.1) << (holonomic ? "holonomic" : "differential");
+  }
+}
+
+// Odometry that arrives late (a starved subscriber: its newest stamp falls behind the clock) shows
+// no progress for a while though the base drives on: not a stall. A stall needs stall_time_s by
+// the clock and by the odometry's own stamps.
+TEST(Controller, LateOdometryIsNotAStall) {
+  const double dt = 0.05;
+  ControlLimits l = limits(false);
+  l.stall_time_s = 0.3;
+  CommandExecutor ex(l, dt);
+  SimBase base;
+  double now = 0.0;
+  ex.begin_move(Vec2(2.0, 0.0), base.pose, now);
+  for (int i = 0; i < 10; ++i) base.apply(ex.tick(now, base.pose, true, now), dt), now += dt;
+  // 0.5 s of ticks that see the same pose, stamped when it was taken: the base is not stalled.
+  const Pose2 seen = base.pose;
+  const double seen_at = now;
+  for (int i = 0; i < 10; ++i) base.apply(ex.tick(now, seen, true, seen_at), dt), now += dt;
+  EXPECT_TRUE(ex.busy()) << ex.outcome().reason;
+  while (ex.busy() && now < 20.0) base.apply(ex.tick(now, base.pose, true, now), dt), now += dt;
+  EXPECT_FALSE(ex.outcome().blocked) << ex.outcome().reason;
+  // The same pose with fresh stamps (a base that really stands) is one.
+  ex.begin_move(Vec2(2.0, 0.0), base.pose, now);
+  const Pose2 stuck = base.pose;
+  for (int i = 0; i < 20 && ex.busy(); ++i) ex.tick(now, stuck, true, now), now += dt;
+  EXPECT_TRUE(ex.outcome().blocked);
+  EXPECT_EQ(ex.outcome().reason, "stalled");
+}
+
 TEST(Controller, LimitsAreValidatedByName) {
   ControlLimits l;
   l.max_speed_mps = -1;
@@ -467,6 +514,25 @@ TEST(TaxisLoop, APartialScenarioHasTheLoopsSectionsOnly) {
   EXPECT_EQ(ros_bridge::TaxisLoop(file, {"a", "b"}).settings().node_names, (std::vector<std::string>{"a", "b"}));
   EXPECT_THROW(ros_bridge::TaxisLoop{file}, ConfigError);
   EXPECT_THROW(ros_bridge::TaxisLoop(RFTAXIS_SOURCE_DIR "/examples/flying_3d.yaml"), ConfigError);
+}
+
+// Issue 26, item 2: continuous taxis's step guard (the default ~max_move_m) covers its longest move,
+// the final one to its estimate: escape_m + 4/3 prominence_radius_m (+ 1.5 m, the peak fit's search
+// radius, with fit_peak) + 0.5 m, at most the world's diagonal + 0.5 m. It was a fixed 5.5 m, shorter
+// than the 8 m escape leg (on main at 85f0dfb the e2e test's episode 5 had a final move of 13.2 m
+// clipped to it).
+TEST(TaxisLoop, TheContinuousStepGuardCoversItsFinalMove) {
+  ros_bridge::TaxisLoop office(kOffice);
+  EXPECT_NEAR(office.settings().longest_move_m, 8.0 + 4.0 * 4.0 / 3.0 + 1.5 + 0.5, 1e-12);
+  EXPECT_GT(office.settings().longest_move_m, 13.2);
+  const std::string file = RFTAXIS_ROS_TEST_DIR "/continuous_guard.yaml";
+  std::ofstream(file) << "taxis: {algorithm: continuous, continuous: {escape_m: 12, prominence_radius_m: 3, "
+                         "fit_peak: false}}\nobjective: {seek: ap}\n";
+  EXPECT_NEAR(ros_bridge::TaxisLoop(file).settings().longest_move_m, 12.0 + 4.0 + 0.5, 1e-12);
+  std::ofstream(file) << "world: {dimensions: 2, bounds: {min: [0, 0], max: [6, 8]}}\n"
+                         "nodes: [{name: ap, position: [3, 4]}]\ntaxis: {algorithm: continuous}\n"
+                         "objective: {seek: ap}\nrobot: {start: [1, 1]}\n";
+  EXPECT_NEAR(ros_bridge::TaxisLoop(file).settings().longest_move_m, 10.0 + 0.5, 1e-12);  // the diagonal
 }
 
 // A Drive + RssiSource: the fake world stepped by the controller on a differential base, with one

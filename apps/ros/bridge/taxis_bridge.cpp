@@ -17,6 +17,7 @@
 #include "rftaxis/io/mac_address.hpp"
 #include "rftaxis/robot/capture_source.hpp"
 #include "rftaxis/seek/episode.hpp"
+#include "rftaxis/seek/peak_fit.hpp"
 
 namespace rftaxis::ros_bridge {
 
@@ -83,8 +84,21 @@ double longest_move(const experiment::Scenario& s) {
   switch (t.algorithm) {
     case A::kChemotaxis:
       return t.chemotaxis.run_length_m + kMargin;
-    case A::kContinuous:
-      return 5.0 + kMargin;
+    case A::kContinuous: {
+      // Every control step is short (speed x control period); the one long move is the last: from
+      // where the run ends to its estimate (seek::ContinuousTaxis::stop_at). Arrived, the estimate
+      // is the accepted candidate (or its log-distance fit, within the fit's search radius of it)
+      // and the robot is on or inside the ring of radius R = prominence_radius_m around it, or on
+      // the orbit; out of budget, it may be up to one escape leg (escape_m) beyond that ring of the
+      // candidate it reports. (It was a fixed 5 m + margin, shorter than the 8 m escape leg: issue
+      // 26, item 2.)
+      const auto& c = t.continuous;
+      const double fit_shift = c.fit_peak ? seek::PeakFitOptions{}.search_radius_m : 0.0;
+      const double longest = c.escape_m + 4.0 * c.prominence_radius_m / 3.0 + fit_shift + kMargin;
+      // Never more than the world's diagonal: no move inside it is longer.
+      const double diagonal = (s.world.bounds_max - s.world.bounds_min).head<2>().norm();
+      return std::isfinite(diagonal) && diagonal > 0 ? std::min(longest, diagonal + kMargin) : longest;
+    }
     default: {
       const double h = t.gains.calibrate ? 2.0 : t.gains.h;  // calibration's largest probe
       return t.max_step_m + 2.0 * std::sqrt(2.0) * h + kMargin;

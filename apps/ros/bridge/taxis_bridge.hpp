@@ -32,8 +32,9 @@ struct TaxisSettings {
   double success_radius_m = 1.0;
   double max_step_m = 2.0;  ///< taxis.max_step_m
   /// The longest single move the algorithm makes in a clear world [m]: SA, the step guard plus
-  /// two probe half-widths (calibration: 2 m each); chemotaxis, a run; continuous, its escape leg
-  /// (it drives the final move to its estimate inside its orbit). The node's default step guard.
+  /// two probe half-widths (calibration: 2 m each); chemotaxis, a run; continuous, its final move
+  /// to its estimate: escape_m + 4/3 prominence_radius_m (+ the peak fit's 1.5 m search radius with
+  /// fit_peak), at most the world's diagonal; each + 0.5 m. The node's default step guard.
   double longest_move_m = 4.0;
 };
 

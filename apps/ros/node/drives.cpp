@@ -51,6 +51,10 @@ Pose2 OdometryInput::pose() const {
   std::lock_guard<std::mutex> lock(mutex_);
   return track_.latest();
 }
+double OdometryInput::pose_time_s() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return track_.latest_time_s();
+}
 Vec2 OdometryInput::position_at(double time_s) const {
   std::lock_guard<std::mutex> lock(mutex_);
   return track_.position_at(time_s);
@@ -156,13 +160,14 @@ void CmdVelDrive::control_tick() {
   const double now = clock_.now_s();
   const bool fresh = gate_.fresh(now);
   const Pose2 pose = odom_.pose();
+  const double pose_time = odom_.pose_time_s();
   std::lock_guard<std::mutex> lock(mutex_);
   if (halted_ || stop_) {
     publish({});
     return;
   }
   const bool was_waiting = std::string(executor_.state()) == "waiting";
-  const Twist2 t = executor_.tick(now, pose, fresh);
+  const Twist2 t = executor_.tick(now, pose, fresh, pose_time);
   const bool waiting = std::string(executor_.state()) == "waiting";
   if (waiting && !was_waiting) {
     ++counts_.stale_waits;

@@ -34,6 +34,8 @@ class OdometryInput {
   void on_message(const nav_msgs::Odometry& msg);
   bool any() const;
   Pose2 pose() const;
+  /// The stamp of pose() (robot time; 0 before the first).
+  double pose_time_s() const;
   Vec2 position_at(double time_s) const;
   Vec2 to_raw(const Vec2& loop) const;
   double last_rx_s() const;

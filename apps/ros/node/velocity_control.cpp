@@ -81,6 +81,7 @@ void CommandExecutor::begin_move(const Vec2& displacement, const Pose2& pose, do
       now_s + 2.0 * dist / limits_.max_speed_mps + kPi / limits_.max_turn_rate_radps + limits_.stall_time_s + 2.0;
   stall_ref_ = pose.position();
   stall_ref_s_ = now_s;
+  stall_ref_pose_s_ = std::nan("");
   last_tick_s_ = now_s;
   outcome_ = {};
 }
@@ -113,7 +114,8 @@ void CommandExecutor::finish(bool blocked, const char* reason) {
   if (blocked) chain_until_s_ = -1e300;
 }
 
-Twist2 CommandExecutor::tick(double now_s, const Pose2& pose, bool inputs_fresh) {
+Twist2 CommandExecutor::tick(double now_s, const Pose2& pose, bool inputs_fresh, double pose_time_s) {
+  if (std::isnan(pose_time_s)) pose_time_s = now_s;
   const double elapsed = std::max(0.0, now_s - last_tick_s_);
   last_tick_s_ = now_s;
   waiting_ = !inputs_fresh && phase_ != Phase::kIdle;
@@ -149,10 +151,18 @@ Twist2 CommandExecutor::tick(double now_s, const Pose2& pose, bool inputs_fresh)
     chain_until_s_ = now_s + 1.5 * period_s_;
     return last_;
   }
-  const Twist2 t = twist_toward(pose, from_, target_, limits_, period_s_);
-  const Vec2 u =
+  Vec2 u =
       (target_ - from_).norm() > 1e-9 ? Vec2((target_ - from_).normalized()) : Vec2(remaining / std::max(dist, 1e-9));
-  const double along = remaining.dot(u);
+  double along = remaining.dot(u);
+  if (along <= 1.5 * limits_.max_speed_mps * period_s_ && dist > std::max(0.3, 10.0 * limits_.goal_tolerance_m)) {
+    // At the end of the segment but beside the target (a cross-track error the line follower did not
+    // take out, e.g. on a long move of a lagging differential base): the target is not reached; a
+    // new segment from here to it (issue 26: moves "arrived" up to a metre beside their target).
+    from_ = pose.position();
+    u = remaining / dist;
+    along = dist;
+  }
+  const Twist2 t = twist_toward(pose, from_, target_, limits_, period_s_);
   if (along <= 1.5 * limits_.max_speed_mps * period_s_ && (t.vx != 0.0 || t.vy != 0.0)) {
     // It gets there, or within half a period's drive, with this twist: the command is over, and the
     // next one chains on from the target (so what is left is not lost).
@@ -167,12 +177,16 @@ Twist2 CommandExecutor::tick(double now_s, const Pose2& pose, bool inputs_fresh)
     last_ = {};
     return last_;
   }
+  if (std::isnan(stall_ref_pose_s_)) stall_ref_pose_s_ = pose_time_s;
   if ((pose.position() - stall_ref_).norm() >= limits_.stall_distance_m) {
     stall_ref_ = pose.position();
     stall_ref_s_ = now_s;
+    stall_ref_pose_s_ = pose_time_s;
   }
-  if (t.vx == 0.0 && t.vy == 0.0) stall_ref_s_ = now_s;  // turning in place is not a stall
-  if (now_s - stall_ref_s_ >= limits_.stall_time_s) {
+  if (t.vx == 0.0 && t.vy == 0.0)
+    stall_ref_s_ = now_s, stall_ref_pose_s_ = pose_time_s;  // turning in place is not a stall
+  // Stalled: no progress over stall_time_s by the clock and by the odometry's own stamps.
+  if (now_s - stall_ref_s_ >= limits_.stall_time_s && pose_time_s - stall_ref_pose_s_ >= limits_.stall_time_s) {
     finish(true, "stalled");
     last_ = {};
     return last_;

@@ -24,6 +24,7 @@
 // blocked: what a bumper would report. A move that takes longer than its time limit is blocked.
 // While the inputs are stale (no odometry or no RSSI) the twist is zero and the command waits:
 // a hold is extended by the time it waited, a move resumes where it stopped.
+#include <cmath>
 #include <string>
 
 #include "rftaxis/core/vec.hpp"
@@ -80,8 +81,10 @@ class CommandExecutor {
   /// Starts a hold of duration_s >= 0.
   void begin_hold(double duration_s, double now_s);
   /// One control period: the twist to publish now. `inputs_fresh` false: zero twist, the command
-  /// waits. Completes the command when it is over (busy() turns false).
-  Twist2 tick(double now_s, const Pose2& pose, bool inputs_fresh);
+  /// waits. Completes the command when it is over (busy() turns false). `pose_time_s`: the stamp
+  /// of `pose` (NaN: now_s). A stall needs stall_time_s of both clocks: odometry that arrives late
+  /// (a starved subscriber) shows no progress for a while without the base having stopped.
+  Twist2 tick(double now_s, const Pose2& pose, bool inputs_fresh, double pose_time_s = std::nan(""));
   /// Ends whatever runs (shutdown): the next ticks give zero.
   void abort();
 
@@ -103,6 +106,7 @@ class CommandExecutor {
   double hold_end_s_ = 0.0, deadline_s_ = 0.0, last_tick_s_ = 0.0;
   Vec2 stall_ref_ = Vec2::Zero();
   double stall_ref_s_ = 0.0;
+  double stall_ref_pose_s_ = std::nan("");  // the pose stamp at stall_ref_ (NaN: set at the next tick)
   Twist2 last_{};
   int coast_ = 0;
   double chain_until_s_ = -1e300;  // a move begun before this continues from target_
