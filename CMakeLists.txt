@@ -19,8 +19,9 @@ pkg_check_modules(RFTAXIS_ROSCPP QUIET roscpp)
 option(RFTAXIS_ROS "Build the ROS 1 nodes (apps/ros) and their tests" ${RFTAXIS_ROSCPP_FOUND})
 # The Python package (python/, docs/python.md): on by default where Python 3 + numpy + pybind11 are found.
 include(cmake/rftaxis_python.cmake)
-# Off under the sanitizers: an ASan-built extension cannot be loaded into a plain python3.
-if(RFTAXIS_PYTHON_FOUND AND NOT RFTAXIS_SANITIZE)
+# Under the sanitizers too: the tests load the ASan-built extension into python3 with the ASan
+# runtime preloaded (LD_PRELOAD, tests/python/CMakeLists.txt).
+if(RFTAXIS_PYTHON_FOUND)
   set(_python_default ON)
 else()
   set(_python_default OFF)

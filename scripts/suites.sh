@@ -9,12 +9,12 @@
 rftaxis_suites=(ROS MPI PYTHON)
 
 # suite_cmake_args [--sanitize] [CMAKE_ARGS...]: the user's CMake arguments, then -DRFTAXIS_<S>=ON for
-# each suite the user did not set. Under --sanitize, Python is OFF (an ASan-built extension cannot be
-# loaded into a plain python3; docs/python.md).
+# each suite the user did not set (--sanitize included: the Python tests preload the ASan runtime into
+# python3, tests/python/CMakeLists.txt; docs/python.md).
 suite_cmake_args() {
-  local sanitize=0 args=() a s
+  local args=() a s
   for a in "$@"; do
-    if [[ "$a" == "--sanitize" ]]; then sanitize=1; else args+=("$a"); fi
+    if [[ "$a" != "--sanitize" ]]; then args+=("$a"); fi
   done
   for s in "${rftaxis_suites[@]}"; do
     local set_by_user=0
@@ -22,7 +22,7 @@ suite_cmake_args() {
       [[ "$a" == -DRFTAXIS_${s}=* || "$a" == -DRFTAXIS_${s}:BOOL=* ]] && set_by_user=1
     done
     if ((set_by_user == 0)); then
-      if [[ "$s" == PYTHON && $sanitize == 1 ]]; then args+=("-DRFTAXIS_PYTHON=OFF"); else args+=("-DRFTAXIS_${s}=ON"); fi
+      args+=("-DRFTAXIS_${s}=ON")
     fi
   done
   printf '%s\n' "${args[@]}"

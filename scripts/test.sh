@@ -2,7 +2,8 @@
 # One command for a fresh Debian machine: installs dependencies, builds and runs the whole test suite.
 # Usage: scripts/test.sh [--sanitize] [-DRFTAXIS_ROS=OFF] [-DRFTAXIS_MPI=OFF] [-DRFTAXIS_PYTHON=OFF] [CMAKE_ARGS...]
 #   (default)   Release build in ./build
-#   --sanitize  ASan + UBSan build in ./build-asan (without the Python suite: docs/python.md)
+#   --sanitize  ASan + UBSan build in ./build-asan (the Python suite too, its python3 with the ASan
+#               runtime preloaded: docs/python.md)
 # Every optional suite (ROS, MPI, Python) is built, or the configure step fails naming what is
 # missing: switch one off explicitly with -DRFTAXIS_<SUITE>=OFF (scripts/suites.sh). The last lines
 # say which suites were built.

@@ -22,8 +22,8 @@ text=$(suite_cmake_args -DRFTAXIS_ROS=OFF -DFOO=1 | tr '\n' ' ')
 [[ "$text" == *"-DRFTAXIS_ROS=OFF"* && "$text" != *"-DRFTAXIS_ROS=ON"* && "$text" == *"-DFOO=1"* ]] \
   && pass "the user's -DRFTAXIS_ROS=OFF kept: $text" || fail "the user's OFF not kept: $text"
 text=$(suite_cmake_args --sanitize | tr '\n' ' ')
-[[ "$text" == *"-DRFTAXIS_PYTHON=OFF"* && "$text" != *"--sanitize"* ]] \
-  && pass "--sanitize: Python OFF: $text" || fail "--sanitize: $text"
+[[ "$text" == *"-DRFTAXIS_PYTHON=ON"* && "$text" != *"--sanitize"* ]] \
+  && pass "--sanitize: Python ON too (ASan runtime preloaded): $text" || fail "--sanitize: $text"
 
 # pkg-config without roscpp: every .pc file of its search path but roscpp's.
 mkdir -p "$work/pc"
