@@ -68,6 +68,12 @@ if(RFTAXIS_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
+# A fuzz build (scripts/fuzz.sh) instruments every module for libFuzzer's coverage and the
+# sanitizers: the scenario, sweep spec and journal targets link the module libraries (fuzz/).
+if(RFTAXIS_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 # Modules, in dependency order (each links only to those above it).
 add_subdirectory(src/core)

@@ -46,3 +46,16 @@ target_compile_options(locate_fuzz PRIVATE -g -O1 -fno-omit-frame-pointer
   -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined)
 target_link_options(locate_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)
 rftaxis_warnings(locate_fuzz)
+
+# Issue 26, item 18: the scenario YAML, the sweep spec and the sweep journal. Their parsers reach
+# most of the library (the scenario checks build the floor, the channel and the fields), so these
+# link the module libraries, which a fuzz build instruments whole (-fsanitize=fuzzer-no-link and the
+# sanitizers on every target: the top-level CMakeLists.txt). yaml-cpp and OpenSSL are the system's.
+foreach(_target scenario_fuzz sweep_spec_fuzz sweep_journal_fuzz)
+  add_executable(${_target} ${_target}.cpp)
+  target_link_libraries(${_target} PRIVATE rftaxis::rftaxis)
+  target_compile_options(${_target} PRIVATE -g -O1 -fno-omit-frame-pointer
+    -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined)
+  target_link_options(${_target} PRIVATE -fsanitize=fuzzer,address,undefined)
+  rftaxis_warnings(${_target})
+endforeach()
