@@ -1,5 +1,7 @@
 #include "trajectory_figure.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <sstream>
 
 #include "field_figures.hpp"
@@ -64,10 +66,45 @@ void add_trace(plot::Heatmap& map, const experiment::Trace& trace, const std::st
   map.markers.push_back({trace.estimate_true.head<2>(), label + " estimate", "pt 6 ps 2.5 lw 3 lc rgb '#000000'"});
 }
 
+namespace {
+
+// The search's final belief as the map: log10 P(cell) (floored at 1e-6 of the grid's mean), in the
+// frame the robot believed it was in (start pose + odometry), and the cells on the edge of its 90 %
+// region as points.
+plot::Heatmap belief_map(const experiment::Scenario& s, const locate::Posterior& belief) {
+  plot::Heatmap map;
+  const world::GridGeometry& g = belief.grid;
+  map.nx = g.width;
+  map.ny = g.height;
+  map.dx = map.dy = g.resolution_m;
+  map.x0 = g.origin_m.x() + g.resolution_m / 2;
+  map.y0 = g.origin_m.y() + g.resolution_m / 2;
+  const double floor = 1e-6 / static_cast<double>(g.size());
+  for (const double p : belief.cell_probability) map.values.push_back(std::log10(std::max(p, floor)));
+  map.cblabel = "final belief: log10 P(node in the cell), believed frame";
+  const auto region = belief.region(0.9);
+  plot::Series edge{"belief's 90 % region (edge)", {}, {}, "points", "pt 5 ps 0.5 lc rgb '#ffff00'"};
+  const auto in = [&](int x, int y) {
+    return g.contains({x, y}) && belief.cell_probability[g.linear({x, y})] >= region.threshold;
+  };
+  for (int y = 0; y < g.height; ++y)
+    for (int x = 0; x < g.width; ++x)
+      if (in(x, y) && (!in(x - 1, y) || !in(x + 1, y) || !in(x, y - 1) || !in(x, y + 1))) {
+        const Vec2 c = g.centre_of({x, y});
+        edge.x.push_back(c.x());
+        edge.y.push_back(c.y());
+      }
+  map.paths.push_back(edge);
+  add_world_overlays(s, map);
+  return map;
+}
+
+}  // namespace
+
 void render_trajectory(const experiment::Scenario& s, std::uint64_t seed, std::uint64_t index,
                        const experiment::Trace& trace, const experiment::EpisodeResult& r,
                        const std::filesystem::path& image) {
-  plot::Heatmap map = objective_map(s, seed, index, 0.1);
+  plot::Heatmap map = trace.belief ? belief_map(s, *trace.belief) : objective_map(s, seed, index, 0.1);
   add_trace(map, trace, algorithm_label(s), "#ffffff", true);
   map.markers.push_back({trace.optimum.head<2>(), "optimum (large-scale)", "pt 4 ps 2.5 lw 3 lc rgb '#ff00ff'"});
   std::ostringstream title;

@@ -68,6 +68,10 @@ expect_in simulate_episodes_header "$work/episodes.csv" "^episode,seed,success,f
 [[ $(wc -l <"$work/episodes.csv") -eq 3 ]] && passes=$((passes + 1)) || { echo "FAIL simulate_episodes_rows"; failures=$((failures + 1)); }
 expect_in simulate_trajectory_header "$work/trajectory.csv" "^kind,time_s,k,node,rssi_dbm,"
 nonempty simulate_plot "$work/trajectory.png"
+# search: the trajectory figure draws its final belief under the path
+check simulate_search_plot 0 "$bin" simulate --scenario "$src/examples/open_space.yaml" --set taxis.algorithm=search \
+  --set taxis.search.max_path_m=20 --runs 1 --quiet --plot "$work/trajectory_search.png"
+nonempty simulate_search_png "$work/trajectory_search.png"
 check simulate_bad_runs 2 "$bin" simulate --runs 0
 check simulate_bad_set 2 "$bin" simulate --runs 1 --set taxis.iterations=-1
 expect_in simulate_bad_set_msg "$work/simulate_bad_set.err" "taxis.iterations: must be in"
