@@ -22,7 +22,7 @@ struct SimulateOptions {
   std::optional<std::uint64_t> seed;
   int threads = 1;
   bool json = false;
-  std::string episodes_csv, trajectory_csv, plot_png;
+  std::string episodes_csv, trajectory_csv, plot_png, belief_frames_dir;
   std::uint64_t episode = 0;
   bool quiet = false;
 };
@@ -30,6 +30,9 @@ struct SimulateOptions {
 int run_simulate(const SimulateOptions& o) {
   const experiment::Scenario s = o.scenario.load();
   print_ignored_notes(s);
+  if (!o.belief_frames_dir.empty() && s.taxis.algorithm != experiment::TaxisSpec::Algorithm::kSearch)
+    throw ConfigError(s.source, 0, "--belief-frames", "needs taxis.algorithm: search (the belief is the search's), got " +
+                                                          experiment::to_string(s.taxis.algorithm));
   experiment::MonteCarloOptions mc;
   mc.runs = o.runs;
   mc.seed = o.seed.value_or(s.seed);
@@ -51,9 +54,14 @@ int run_simulate(const SimulateOptions& o) {
   } else {
     print_summary_table(std::cout, s, mc.seed, summary);
   }
-  if (!o.trajectory_csv.empty() || !o.plot_png.empty()) {
+  if (!o.trajectory_csv.empty() || !o.plot_png.empty() || !o.belief_frames_dir.empty()) {
     experiment::Trace trace;
+    trace.keep_belief_frames = !o.belief_frames_dir.empty();
     const auto r = experiment::run_scenario_episode(s, mc.seed, o.episode, &trace);
+    if (!o.belief_frames_dir.empty()) {
+      const std::size_t n = render_belief_frames(s, trace, o.belief_frames_dir);
+      if (!o.quiet) std::cerr << "simulate: " << n << " belief frames in " << o.belief_frames_dir << "\n";
+    }
     if (!o.trajectory_csv.empty()) write_trace_csv(o.trajectory_csv, s, trace);
     if (!o.plot_png.empty()) render_trajectory(s, mc.seed, o.episode, trace, r, o.plot_png);
   }
@@ -73,6 +81,8 @@ void add_simulate_command(CLI::App& app, int& exit_code) {
   sub->add_option("--episodes", opts->episodes_csv, "Write one CSV row per episode as they finish");
   sub->add_option("--trajectory", opts->trajectory_csv, "Write the full trace of one episode (see --episode) as CSV");
   sub->add_option("--plot", opts->plot_png, "Draw that episode's trajectory over the field (PNG/SVG/PDF)");
+  sub->add_option("--belief-frames", opts->belief_frames_dir,
+                  "search: write the belief at each decision of that episode as PNGs into DIR");
   sub->add_option("--episode", opts->episode, "Which episode --trajectory/--plot show")->capture_default_str();
   sub->add_flag("--quiet", opts->quiet, "No progress on stderr");
   sub->callback([opts, &exit_code] { exit_code = run_simulate(*opts); });

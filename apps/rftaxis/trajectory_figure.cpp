@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <sstream>
 
 #include "field_figures.hpp"
@@ -81,7 +82,7 @@ plot::Heatmap belief_map(const experiment::Scenario& s, const locate::Posterior&
   map.y0 = g.origin_m.y() + g.resolution_m / 2;
   const double floor = 1e-6 / static_cast<double>(g.size());
   for (const double p : belief.cell_probability) map.values.push_back(std::log10(std::max(p, floor)));
-  map.cblabel = "final belief: log10 P(node in the cell), believed frame";
+  map.cblabel = "belief: log10 P(node in the cell), believed frame";
   const auto region = belief.region(0.9);
   plot::Series edge{"belief's 90 % region (edge)", {}, {}, "points", "pt 5 ps 0.5 lc rgb '#ffff00'"};
   const auto in = [&](int x, int y) {
@@ -113,6 +114,36 @@ void render_trajectory(const experiment::Scenario& s, std::uint64_t seed, std::u
         << " m, path " << r.path_length_m << " m, " << r.packets << " packets, " << r.time_s << " s";
   map.title = title.str();
   plot::render(map, image);
+}
+
+std::size_t render_belief_frames(const experiment::Scenario& s, const experiment::Trace& trace,
+                                 const std::filesystem::path& dir) {
+  std::filesystem::create_directories(dir);
+  std::size_t written = 0;
+  for (std::size_t k = 0; k < trace.belief_frames.size() && k < trace.decisions.size(); ++k) {
+    const seek::SearchDecision& d = trace.decisions[k];
+    plot::Heatmap map = belief_map(s, trace.belief_frames[k]);
+    plot::Series path{"path so far (true)", {}, {}, "lines", "lw 2 lc rgb '#ffffff'"};
+    double travelled = 0.0;
+    for (std::size_t i = 0; i < trace.moves.size(); ++i) {
+      if (i > 0) travelled += (trace.moves[i].true_position - trace.moves[i - 1].true_position).norm();
+      if (travelled > d.path_m + 1e-9) break;
+      path.x.push_back(trace.moves[i].true_position.x());
+      path.y.push_back(trace.moves[i].true_position.y());
+    }
+    map.paths.push_back(path);
+    map.markers.push_back({d.position_m, "robot (believed)", "pt 7 ps 1.5 lc rgb '#ffffff'"});
+    map.markers.push_back({d.goal_m, "goal (" + d.kind + ")", "pt 6 ps 2 lw 2 lc rgb '#000000'"});
+    char title[160];
+    std::snprintf(title, sizeof title, "decision %zu at %.1f m: %s, P(here) %.2f, P(c*) %.2f", k, d.path_m, d.kind.c_str(),
+                  d.p_here, d.p_best);
+    map.title = title;
+    char name[32];
+    std::snprintf(name, sizeof name, "belief_%04zu.png", k);
+    plot::render(map, dir / name);
+    ++written;
+  }
+  return written;
 }
 
 }  // namespace rftaxis::cli

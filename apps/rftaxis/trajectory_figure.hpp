@@ -18,4 +18,9 @@ void render_trajectory(const experiment::Scenario& s, std::uint64_t seed, std::u
                        const experiment::Trace& trace, const experiment::EpisodeResult& result,
                        const std::filesystem::path& image);
 
+/// search: one figure per decision in `dir` (belief_0000.png, ...): the belief it was made on, the
+/// true path until then, where the robot was and the goal it chose. Returns the number written.
+std::size_t render_belief_frames(const experiment::Scenario& s, const experiment::Trace& trace,
+                                 const std::filesystem::path& dir);
+
 }  // namespace rftaxis::cli

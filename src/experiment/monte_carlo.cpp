@@ -251,7 +251,10 @@ EpisodeResult run_scenario_episode(const Scenario& s, std::uint64_t master_seed,
   search_map.map_from_odometry = navigation_options.map_from_odometry;  // its start pose on the map (as amcl's)
   search_map.reference_z_m = 0.0;  // the belief's heights are above the robot's antenna
   if (trace) {
-    observer.on_decision = [&](const seek::SearchDecision& d, const locate::Posterior&) { trace->decisions.push_back(d); };
+    observer.on_decision = [&](const seek::SearchDecision& d, const locate::Posterior& p) {
+      trace->decisions.push_back(d);
+      if (trace->keep_belief_frames) trace->belief_frames.push_back(p);
+    };
     observer.on_belief = [&](const locate::Posterior& p) { trace->belief = p; };
   }
   const seek::EpisodeSummary summary =

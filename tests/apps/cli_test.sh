@@ -72,6 +72,11 @@ nonempty simulate_plot "$work/trajectory.png"
 check simulate_search_plot 0 "$bin" simulate --scenario "$src/examples/open_space.yaml" --set taxis.algorithm=search \
   --set taxis.search.max_path_m=20 --runs 1 --quiet --plot "$work/trajectory_search.png"
 nonempty simulate_search_png "$work/trajectory_search.png"
+check simulate_belief_frames 0 "$bin" simulate --scenario "$src/examples/open_space.yaml" --set taxis.algorithm=search \
+  --set taxis.search.max_path_m=3 --runs 1 --quiet --belief-frames "$work/frames"
+nonempty simulate_belief_frame0 "$work/frames/belief_0000.png"
+check simulate_belief_frames_not_search 2 "$bin" simulate --runs 1 --quiet --belief-frames "$work/frames_fdsa"
+expect_in simulate_belief_frames_not_search_msg "$work/simulate_belief_frames_not_search.err" "needs taxis.algorithm: search"
 check simulate_bad_runs 2 "$bin" simulate --runs 0
 check simulate_bad_set 2 "$bin" simulate --runs 1 --set taxis.iterations=-1
 expect_in simulate_bad_set_msg "$work/simulate_bad_set.err" "taxis.iterations: must be in"

@@ -91,6 +91,9 @@ struct Trace {
   /// search: the final belief (map frame = the robot's start pose + odometry), and each decision.
   std::optional<locate::Posterior> belief;
   std::vector<seek::SearchDecision> decisions;
+  /// search: keep the belief each decision was made on (belief_frames[k] for decisions[k]).
+  bool keep_belief_frames = false;
+  std::vector<locate::Posterior> belief_frames;
   Vec3 optimum = Vec3::Zero();
   Vec3 estimate_true = Vec3::Zero();
 };
