@@ -22,6 +22,11 @@ else
   build="$root/build"
   "$root/scripts/build.sh" "$build" "${cmake_args[@]}"
 fi
-ctest --test-dir "$build" -j"$(nproc)" --output-on-failure || status=$?
+# A failed test runs once more (--repeat until-pass:2) and fails only if it fails again. Every
+# statistical test is seeded, so it fails again. The ROS graph tests run in real time through
+# rosmaster, so a scheduling hiccup can change one of their episodes: an episode that orbits its
+# node until the budget (docs/ros.md, "Known flake"; 1 run in 7 of ros_fault_test's
+# OdometryJumpIsRemoved... on this machine). CTest prints every rerun.
+ctest --test-dir "$build" -j"$(nproc)" --output-on-failure --repeat until-pass:2 || status=$?
 suite_summary "$build"
 exit "$status"
