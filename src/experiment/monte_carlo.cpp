@@ -124,7 +124,6 @@ seek::EpisodeOptions episode_options(const Scenario& s, const radio::Channel& ch
   o.search.hypotheses = q.hypotheses;
   o.search.ring_m = q.ring_m;
   o.search.nats_per_metre = q.nats_per_metre;
-  o.search.speed_mps = s.robot.speed_mps;
   o.search.max_path_m = s.taxis.distance_budget_m > 0 ? s.taxis.distance_budget_m : q.max_path_m;
   o.search.time_budget_s = s.taxis.time_budget_s;
   o.search.belief.grid_m = q.grid_m;

@@ -27,7 +27,6 @@ void SearchOptions::validate() const {
   if (!(ring_m > 0.0)) fail("ring_m", "must be > 0 m");
   if (ring_points < 0 || ring_points > 64) fail("ring_points", "must be in [0, 64]");
   if (!(nats_per_metre >= 0.0 && nats_per_metre <= 1000.0)) fail("nats_per_metre", "must be in [0, 1000] nats/m");
-  if (!(speed_mps > 0.0)) fail("speed_mps", "must be > 0 m/s");
   if (!(max_path_m > 0.0)) fail("max_path_m", "must be > 0 m");
   if (!(time_budget_s >= 0.0)) fail("time_budget_s", "must be >= 0 s");
   belief.validate();
@@ -458,14 +457,16 @@ class Searcher {
       const double a = 2.0 * std::numbers::pi * k / o_.ring_points;
       consider(here + o_.ring_m * Vec2(std::cos(a), std::sin(a)));
     }
-    compress(post);
-    const double distance_now = expected_distance(here);
+    // The approach term needs E|x - node| under the belief; skipped when it has no weight.
+    const bool approach = o_.nats_per_metre > 0.0;
+    if (approach) compress(post);
+    const double distance_now = approach ? expected_distance(here) : 0.0;
     Choice best;
     for (const Vec2& g : goals) {
       double length = 0.0;
       const std::vector<Vec2> points = sample_path(g, length);
       if (points.empty()) continue;
-      const double progress = distance_now - expected_distance(points.back());
+      const double progress = approach ? distance_now - expected_distance(points.back()) : 0.0;
       const double score = (expected_gain(points) + o_.nats_per_metre * progress) / (length + o_.belief.bin_m);
       if (score > best.score) best.score = score, best.goal = g;
     }

@@ -45,7 +45,6 @@ struct SearchOptions {
   /// What one metre of expected approach is worth in nats of expected information: a candidate's
   /// score is (gain + nats_per_metre * the drop of E|goal - node|) per metre of path.
   double nats_per_metre = 0.0;
-  double speed_mps = 0.5;      ///< the robot's own
   double max_path_m = 300.0;   ///< give up after this much odometry path [m]
   double time_budget_s = 0.0;  ///< 0 = none
   locate::LocateOptions belief = default_belief();
