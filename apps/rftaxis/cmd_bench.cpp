@@ -22,39 +22,46 @@ struct BenchOptions {
   bool json = false, quick = false, skip_quality = false, skip_quartic = false;
   bool flat = false;      ///< also the measured flat (bench/flat), its own tables
   std::string flat_suite; ///< empty: bench/flat under find_data_root()
+  bool rooms = false;      ///< also the rooms class (bench/scenarios/rooms), its own table
+  std::string rooms_suite; ///< empty: bench/scenarios/rooms under find_data_root()
 };
+
+// The scenario study's options; progress lines name the table (`label`, may be empty).
+QualityOptions quality_options(const BenchOptions& o, std::string label) {
+  QualityOptions q;
+  q.runs = o.runs;
+  q.threads = o.threads;
+  q.seed = o.seed;
+  q.on_row = [label = std::move(label)](const std::string& scenario, const std::string& algorithm) {
+    std::cerr << "bench: " << label << scenario << " / " << algorithm << "\n";
+  };
+  return q;
+}
+
+// One scenario table: into the JSON object under `key`, or printed under `title`.
+void emit_quality(const BenchOptions& o, nlohmann::json& out, const char* key, const std::string& title,
+                  const std::vector<QualityRow>& rows) {
+  if (o.json) {
+    out[key] = quality_json(rows);
+  } else {
+    std::cout << "## " << title << " (" << o.runs << " runs per row, same seeds for every algorithm)\n\n";
+    print_quality_table(std::cout, rows);
+    std::cout << "\n";
+  }
+}
 
 int run_bench(const BenchOptions& o) {
   const auto t0 = std::chrono::steady_clock::now();
   nlohmann::json out;
   if (!o.skip_quality) {
-    QualityOptions q;
-    q.runs = o.runs;
-    q.threads = o.threads;
-    q.seed = o.seed;
-    q.on_row = [](const std::string& scenario, const std::string& algorithm) {
-      std::cerr << "bench: " << scenario << " / " << algorithm << "\n";
-    };
+    const QualityOptions q = quality_options(o, "");
     const std::filesystem::path suite =
         o.suite.empty() ? find_data_root("bench/scenarios", "--suite") / "bench/scenarios" : std::filesystem::path(o.suite);
     std::cerr << "bench: suite " << suite.string() << "\n";
-    const auto rows = run_quality_suite(suite_files(suite), q);
-    if (o.json) {
-      out["quality"] = quality_json(rows);
-    } else {
-      std::cout << "## Algorithm quality (" << o.runs << " runs per row, same seeds for every algorithm)\n\n";
-      print_quality_table(std::cout, rows);
-      std::cout << "\n";
-    }
+    emit_quality(o, out, "quality", "Algorithm quality", run_quality_suite(suite_files(suite), q));
   }
   if (o.flat) {
-    QualityOptions q;
-    q.runs = o.runs;
-    q.threads = o.threads;
-    q.seed = o.seed;
-    q.on_row = [](const std::string& scenario, const std::string& algorithm) {
-      std::cerr << "bench: flat " << scenario << " / " << algorithm << "\n";
-    };
+    const QualityOptions q = quality_options(o, "flat ");
     const std::filesystem::path suite =
         o.flat_suite.empty() ? find_data_root("bench/flat", "--flat-suite") / "bench/flat" : std::filesystem::path(o.flat_suite);
     const auto files = suite_files(suite);
@@ -70,6 +77,13 @@ int run_bench(const BenchOptions& o) {
       print_flat_maximum_table(std::cout, maxima);
       std::cout << "\n";
     }
+  }
+  if (o.rooms) {
+    const QualityOptions q = quality_options(o, "rooms ");
+    const std::filesystem::path suite = o.rooms_suite.empty()
+                                            ? find_data_root("bench/scenarios/rooms", "--rooms-suite") / "bench/scenarios/rooms"
+                                            : std::filesystem::path(o.rooms_suite);
+    emit_quality(o, out, "rooms", "Rooms", run_quality_suite(suite_files(suite), q));
   }
   if (!o.skip_quartic) {
     QuarticOptions q;
@@ -118,6 +132,9 @@ void add_bench_command(CLI::App& app, int& exit_code) {
   sub->add_flag("--no-quartic", opts->skip_quartic, "Skip the skewed-quartic study");
   sub->add_flag("--flat", opts->flat, "Also the measured Kolakowski flat (bench/flat, radio.survey): its own tables");
   sub->add_option("--flat-suite", opts->flat_suite, "Directory of the flat's scenarios (default: bench/flat)");
+  sub->add_flag("--rooms", opts->rooms,
+                "Also the rooms class (bench/scenarios/rooms: nodes on walls, in corners, behind doors): its own table");
+  sub->add_option("--rooms-suite", opts->rooms_suite, "Directory of the rooms scenarios (default: bench/scenarios/rooms)");
   sub->callback([opts, &exit_code] { exit_code = run_bench(*opts); });
 }
 

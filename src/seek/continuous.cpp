@@ -44,6 +44,15 @@ void ContinuousOptions::validate() const {
 
 namespace {
 
+// The peak fit's search ball around an orbit that met a wall (the open floor's is
+// PeakFitOptions::search_radius_m, 1.5 m). Chosen on the rooms tuning worlds (bench/tuning/rooms,
+// seed 1000) from 1.5, 2.5 and 3.5 m (docs/continuous.md, "Rooms").
+constexpr double kWallPeakSearchRadius_m = 2.5;
+
+// Stopped on its estimate by a wall, the robot backs off this far from it (a contact ends 5 cm
+// clear of the wall in the simulator; a real base does not stay pressed into a wall).
+constexpr double kWallBackOff_m = 0.1;
+
 // An orthonormal basis of the directions perpendicular to unit vector h (p - 1 vectors).
 struct Perpendiculars {
   std::array<VecN, 2> v;
@@ -84,6 +93,15 @@ VecN turn_toward(const VecN& h, const VecN& target, double max_angle) {
   VecN out = std::cos(max_angle) * h + std::sin(max_angle) * ortho;
   return out / out.norm();
 }
+
+// a . b summed by hand: GCC 12 misreads Eigen's vectorised dot product of max-3 vectors (-Warray-bounds).
+double dot_of(const VecN& a, const VecN& b) {
+  double sum = 0.0;
+  for (int i = 0; i < a.size(); ++i) sum += a[i] * b[i];
+  return sum;
+}
+
+double norm_of(const VecN& a) { return std::sqrt(dot_of(a, a)); }
 
 VecN random_unit(int p, Rng& rng) {
   VecN v(p);
@@ -136,7 +154,7 @@ VecN centroid_of(const std::deque<std::pair<double, VecN>>& points, int p) {
 }  // namespace
 
 std::optional<double> peak_prominence_db(std::span<const optim::PlaneSample> samples, const VecN& centre,
-                                         double radius_m, int min_sector, double ascend) {
+                                         double radius_m, int min_sector, double ascend, int min_sectors) {
   constexpr int kSectors = 6;
   double inner = 0.0;
   long n_inner = 0;
@@ -158,7 +176,7 @@ std::optional<double> peak_prominence_db(std::span<const optim::PlaneSample> sam
   double highest = -std::numeric_limits<double>::infinity();
   for (int s = 0; s < kSectors; ++s)
     if (count[s] >= min_sector) ++covered, highest = std::max(highest, sum[s] / static_cast<double>(count[s]));
-  if (covered < 4) return std::nullopt;
+  if (covered < min_sectors) return std::nullopt;
   return inner / static_cast<double>(n_inner) - highest;
 }
 
@@ -203,10 +221,13 @@ class ContinuousTaxis {
   void drive_follow();
   Step step_by(const VecN& displacement);
   // Obstacles.
-  void meet_obstacle(const VecN& normal);
+  bool meet_obstacle(const VecN& normal, const VecN& preferred);
   bool follow_done();
   void leave_wall();
   void unstick();
+  bool pressed_uphill() const;
+  void pinned();
+  VecN along_track() const;
   void hear();
   void update_window();
   bool out_of_budget() const;
@@ -226,6 +247,8 @@ class ContinuousTaxis {
   // The end of the run.
   VecN final_estimate() const;
   void stop_at(const VecN& estimate);
+  VecN go_straight(const VecN& target);
+  void back_off(VecN normals);
   ContinuousResult report();
 
   // Fixed for the run.
@@ -269,9 +292,11 @@ class ContinuousTaxis {
 
   // Arrival and the peak check.
   double arrival_path_ = 0.0;
+  double arrival_commanded_m_ = 0.0;
   std::deque<std::pair<double, VecN>> recent_;  // (path, position) orbited after arrival
   VecN candidate_;                              // the peak being judged (accepted: the estimate)
   bool verifying_ = false;                      // the scripted leg is a ring around candidate_
+  bool ring_cut_ = false;                       // a wall stopped the robot short of a ring waypoint
   bool accepted_ = false;
   std::vector<Peak> rejected_;
 
@@ -288,7 +313,14 @@ class ContinuousTaxis {
     int count;
   };
   std::vector<Hit> hits_;
+  VecN desired_;              // the last fitted ascent direction (empty before the first fit)
   VecN last_normal_;          // of the last contact
+  double contact_path_ = -1e9;  // path_ at the last contact
+  struct Touch {
+    VecN at, normal;  // odometry where a move was stopped, and the contact normal
+  };
+  std::deque<Touch> touches_;  // the last 256
+  int contacts_at_arrival_ = 0;  // out_.contacts when the orbit began: did the orbit or ring meet a wall?
   int stalled_ = 0;           // consecutive steps that moved under a fifth of their command
   double commanded_m_ = 0.0;  // path commanded (bounds the run even when pressed against a wall)
 
@@ -320,7 +352,7 @@ ContinuousResult ContinuousTaxis::run() {
   for (;;) {
     schedule();
     move();
-    if (stalled_ >= 10) unstick();
+    if (stalled_ >= 10) pressed_uphill() ? pinned() : unstick();
     hear();
     update_window();
     const bool spent = out_of_budget();
@@ -362,6 +394,8 @@ void ContinuousTaxis::move() {
   if (on_position_) on_position_(here_);
 }
 
+VecN rotated_xy(const VecN& v, double a);
+
 // One control step: heading plus the derivative of the lateral weave (a helix in 3D).
 void ContinuousTaxis::drive_weave() {
   const double ds = speed_mps_ * o_.control_period_s;
@@ -371,9 +405,16 @@ void ContinuousTaxis::drive_weave() {
   dir += slope * std::cos(phase_) * perp[0];
   if (perp.size() > 1) dir += slope * std::sin(phase_) * perp[1];
   dir /= dir.norm();
+  // Against a wall (touched within the last half metre, 2D) a command nearly head-on into it
+  // slides along it at speed, on the side of its own tangential part: projected ascent, the wall
+  // a constraint of the climb (a node on or behind the wall has its peak there).
+  if (p_ == 2 && path_ - contact_path_ <= 0.5 && dot_of(dir, last_normal_) < 0.0) {
+    const VecN along = rotated_xy(last_normal_, kPi / 2);
+    const double t = dir.dot(along);
+    if (std::abs(t) < 0.2) dir = (t >= 0.0 ? 1.0 : -1.0) * along;
+  }
   const Step step = step_by(ds * dir);
   phase_ += 2.0 * kPi * step.moved.norm() / period_m_;
-  if (step.blocked && mode_ == Mode::kSeek) meet_obstacle(step.normal);
 }
 
 // Moves by `displacement`; stopped by contact, slides on by the rest of it projected on the
@@ -393,7 +434,11 @@ ContinuousTaxis::Step ContinuousTaxis::step_by(const VecN& displacement) {
     }
   }
   path_ += out.moved.norm();
-  if (out.blocked) last_normal_ = out.normal;
+  if (out.blocked) {
+    last_normal_ = out.normal, contact_path_ = path_;
+    touches_.push_back({drive_.odometry(), out.normal});
+    if (touches_.size() > 256) touches_.pop_front();
+  }
   stalled_ = out.moved.norm() < 0.2 * displacement.norm() ? stalled_ + 1 : 0;
   return out;
 }
@@ -410,7 +455,9 @@ void ContinuousTaxis::drive_scripted() {
     step_by(step * heading_);
   }
   const double moved = (drive_.odometry() - before).norm();
-  if (to.norm() <= ds || moved < 0.5 * step) waypoints_.pop_front();
+  const bool unreachable = moved < 0.5 * step;
+  if (unreachable && verifying_) ring_cut_ = true;
+  if (to.norm() <= ds || unreachable) waypoints_.pop_front();
 }
 
 // Every packet heard on the way is an observation at its odometry position.
@@ -456,12 +503,13 @@ VecN rotated_xy(const VecN& v, double a) {
   return out;
 }
 
-// The seek's heading met an obstacle with contact normal `normal`. Head-on (the heading points
-// into it) on a 2D floor: follow the boundary on the side turning least from the heading, or the
-// other side when it met this place before; a third time there, leave the wall at once.
-void ContinuousTaxis::meet_obstacle(const VecN& normal) {
-  if (p_ != 2 || !(heading_.dot(normal) < 0.0)) return;  // glancing: the slide carries it on
-  preferred_ = heading_;
+// The climb ended on a wall that holds no peak (its candidate was rejected while the robot touched
+// the wall with contact normal `normal`) and the field points into it: follow the boundary toward
+// `preferred` on the side turning least from it, or the other side when it met this place before;
+// a third time there, leave the wall at once. False: the field does not point into the wall.
+bool ContinuousTaxis::meet_obstacle(const VecN& normal, const VecN& preferred) {
+  if (p_ != 2 || !(preferred.dot(normal) < 0.0)) return false;
+  preferred_ = preferred;
   wall_normal_ = normal / normal.norm();
   hit_point_ = drive_.odometry();
   const VecN along = rotated_xy(wall_normal_, kPi / 2);
@@ -472,7 +520,7 @@ void ContinuousTaxis::meet_obstacle(const VecN& normal) {
   if (before != nullptr) {
     if (++before->count >= 3) {
       leave_wall();
-      return;
+      return true;
     }
     side_ = -before->side;
     before->side = side_;
@@ -483,6 +531,7 @@ void ContinuousTaxis::meet_obstacle(const VecN& normal) {
   left_hit_ = false;
   ++out_.walls_followed;
   mode_ = Mode::kFollow;
+  return true;
 }
 
 // One step along the boundary: heading along it, pressed into it by follow_press_rad; contact
@@ -522,11 +571,38 @@ void ContinuousTaxis::leave_wall() {
 // straight leg in a random direction away from the last contact, then seek anew.
 void ContinuousTaxis::unstick() {
   VecN d = random_unit(p_, rng_);
-  if (last_normal_.size() == p_ && d.dot(last_normal_) < 0.0) d -= 2.0 * d.dot(last_normal_) * last_normal_;
+  if (last_normal_.size() == p_ && dot_of(d, last_normal_) < 0.0) d -= 2.0 * dot_of(d, last_normal_) * last_normal_;
   waypoints_ = {drive_.odometry() + o_.escape_m * d};
   verifying_ = false;
   mode_ = Mode::kScripted;
   stalled_ = 0;
+}
+
+// The fitted ascent points into the wall last touched (2D): the robot presses on a constrained
+// maximum of the climb, not a trap of the geometry.
+bool ContinuousTaxis::pressed_uphill() const {
+  return p_ == 2 && (mode_ == Mode::kSeek || mode_ == Mode::kOrbit) && desired_.size() == p_ &&
+         last_normal_.size() == p_ && dot_of(desired_, last_normal_) < 0.0;
+}
+
+// Wedged against walls the field climbs into (a node in a corner): a pass of the optimum while
+// seeking (it cannot go further up), nothing while orbiting (the orbit ends on commanded path).
+void ContinuousTaxis::pinned() {
+  stalled_ = 0;
+  if (mode_ != Mode::kSeek) return;
+  const bool near_last = k_ > 0 && (here_ - last_pass_position_).norm() <= o_.window_m;
+  k_ = near_last ? k_ + 1 : 1;
+  last_pass_path_ = path_;
+  last_pass_position_ = here_;
+}
+
+// The direction the robot makes way in: its heading, or against a wall it presses into, the
+// heading's part along the wall (empty when it presses head-on).
+VecN ContinuousTaxis::along_track() const {
+  if (!(p_ == 2 && path_ - contact_path_ <= 0.5 && dot_of(heading_, last_normal_) < 0.0)) return heading_;
+  VecN t = heading_ - dot_of(heading_, last_normal_) * last_normal_;
+  if (t.norm() < 0.2) return VecN();
+  return t / t.norm();
 }
 
 // ---- The phases.
@@ -544,7 +620,8 @@ bool ContinuousTaxis::end_scripted_leg() {
 // candidate (the orbit circles the optimum; inside a flat top it wanders over it). True when done.
 bool ContinuousTaxis::orbit() {
   recent_.emplace_back(path_, here_);
-  if (path_ - arrival_path_ < o_.estimate_path_m) return false;
+  if (path_ - arrival_path_ < o_.estimate_path_m && commanded_m_ - arrival_commanded_m_ < 2.0 * o_.estimate_path_m)
+    return false;
   candidate_ = centroid_of(recent_, p_);
   return true;
 }
@@ -557,6 +634,8 @@ void ContinuousTaxis::fit_and_steer() {
   const bool fitted = o_.tracked_fit ? window_.track_into(fit_) : window_.fit_into(fit_, optim::SlidingPlaneFit::Scale::kDeferred);
   if (!fitted || !fit_.gradient.allFinite() || !(fit_.gradient.norm() > 0.0)) return;
   const VecN desired = ascend_ * fit_.gradient / fit_.gradient.norm();
+  desired_.resize(p_);  // element by element: GCC 12 misreads Eigen's vectorised copy of a max-3 vector
+  for (int i = 0; i < p_; ++i) desired_[i] = desired[i];
   if (mode_ == Mode::kSeek) count_passes(fit_);
   heading_ = turn_toward(heading_, desired, o_.max_turn_rate_radps * o_.control_period_s);
 }
@@ -564,7 +643,9 @@ void ContinuousTaxis::fit_and_steer() {
 // Passed the optimum: the along-track slope (the best-determined component, the path spans the
 // whole window along it) is significantly downhill. Once per half window.
 void ContinuousTaxis::count_passes(optim::PlaneFit& fit) {
-  const double along = ascend_ * fit.gradient.dot(heading_);
+  const VecN track = along_track();
+  if (track.size() != p_) return;
+  const double along = ascend_ * dot_of(fit.gradient, track);
   // Uphill, or too soon after the last pass: no pass, whatever the scale (s.e. >= 0).
   if (!(along < 0.0) || !(path_ - last_pass_path_ > 0.5 * window_m_)) return;
   window_.complete_scale(fit);
@@ -573,7 +654,10 @@ void ContinuousTaxis::count_passes(optim::PlaneFit& fit) {
   const double window_path = window_path_.back() - window_path_.front();
   const double independent = std::max(1.0, window_path / o_.decorrelation_m);
   const double inflation = std::sqrt(std::max(1.0, static_cast<double>(window_.size()) / independent));
-  const double se_along = inflation * std::sqrt(std::max(0.0, heading_.dot(fit.covariance * heading_)));
+  double variance = 0.0;  // track' C track, by hand: GCC 12 misreads Eigen's vectorised product of max-3 vectors
+  for (int i = 0; i < p_; ++i)
+    for (int j = 0; j < p_; ++j) variance += track[i] * fit.covariance(i, j) * track[j];
+  const double se_along = inflation * std::sqrt(std::max(0.0, variance));
   if (along < -2.0 * se_along) {
     // Passes around one optimum come close together; a pass far from the previous one (a wall's
     // shadow edge, a shadowing bump left behind) starts the count again.
@@ -601,10 +685,19 @@ void ContinuousTaxis::maybe_arrive() {
   if (!(mode_ == Mode::kSeek && k_ >= o_.min_passes && turning_radius < 0.5 * o_.arrival_radius_m)) return;
   const VecN here_centre = centroid_of(trail_, p_);
   if (near_rejected(here_centre)) {
+    // Back on a wall's false peak: follow the wall again (the other side at a second meeting
+    // there, leave it at a third), without orbiting it again.
+    if (path_ - contact_path_ <= window_m_ && desired_.size() == p_ && meet_obstacle(last_normal_, desired_)) {
+      k_ = 0;
+      recent_.clear();
+      return;
+    }
     escape_from(here_centre);
   } else {
     mode_ = Mode::kOrbit;
     arrival_path_ = path_;
+    arrival_commanded_m_ = commanded_m_;
+    contacts_at_arrival_ = out_.contacts;
   }
 }
 
@@ -623,7 +716,17 @@ bool ContinuousTaxis::near_rejected(const VecN& centre) const {
 bool ContinuousTaxis::judge() {
   const std::span<const optim::PlaneSample> heard = history_.view();
   if (!check_peaks_) return accept(heard);
-  const auto prom = peak_prominence_db(heard, candidate_, o_.prominence_radius_m, o_.min_ring_packets, ascend_);
+  // A wall stopped the ring short of a waypoint: once it was driven, the sectors it could reach (at
+  // least two) are the evidence, the free side of a node on a wall or in a corner. Walls met since
+  // the orbit began also widen the fit's ball (accept) and send a rejected climb round the wall.
+  const bool walled = p_ == 2 && out_.contacts > contacts_at_arrival_;
+  const bool cut = verifying_ && ring_cut_;
+  const int sectors = cut ? 2 : 4;
+  auto prom = peak_prominence_db(heard, candidate_, o_.prominence_radius_m, o_.min_ring_packets, ascend_, sectors);
+  // A room smaller than the ring: the ring of half the radius (the drop from R/6 to R/3 of a node
+  // at the centre is the same 10 gamma log10 2; a shadowing bump's shrinks with the radius).
+  if (!prom && cut)
+    prom = peak_prominence_db(heard, candidate_, 0.5 * o_.prominence_radius_m, o_.min_ring_packets, ascend_, sectors);
   if (!prom && !verifying_) {  // too little heard around it: drive the ring, then judge again
     plan_ring();
     return false;
@@ -635,6 +738,12 @@ bool ContinuousTaxis::judge() {
   }
   rejected_.push_back({candidate_, prom ? value : std::numeric_limits<double>::quiet_NaN()});
   ++out_.rejected_peaks;
+  // A wall holds the false peak and the field points into it: go round it (the gradient bug).
+  if (walled && desired_.size() == p_ && meet_obstacle(last_normal_, desired_)) {
+    k_ = 0;
+    recent_.clear();
+    return false;
+  }
   escape_from(candidate_);
   return false;
 }
@@ -653,6 +762,7 @@ void ContinuousTaxis::plan_ring() {
   }
   waypoints_.push_back(candidate_);
   verifying_ = true;
+  ring_cut_ = false;
   mode_ = Mode::kScripted;
 }
 
@@ -662,6 +772,9 @@ bool ContinuousTaxis::accept(std::span<const optim::PlaneSample> heard) {
     PeakFitOptions fo;
     fo.core_radii_m = o_.peak_core_radii_m;
     fo.radius_m = 4.0 * o_.prominence_radius_m / 3.0;
+    // A peak against a wall: its orbit circles the free side only, so its centroid lies farther from
+    // the node (on or behind the wall) than the open-floor ball of 1.5 m allows.
+    if (p_ == 2 && out_.contacts > contacts_at_arrival_) fo.search_radius_m = kWallPeakSearchRadius_m;
     if (const auto fit = fit_log_distance_peak(heard, candidate_, fo)) candidate_ = fit->position;
   }
   return accepted_ = true;
@@ -693,8 +806,57 @@ VecN ContinuousTaxis::final_estimate() const {
 }
 
 // Stop on the estimate: drive there by odometry.
+// Straight to `target`; stopped by a wall on the way (a target on or behind it), slides on along
+// the wall toward the target's foot, the reachable point nearest to it. Returns the sum of the
+// normals of the walls that stopped it (two in a corner), empty when the way was free.
+VecN ContinuousTaxis::go_straight(const VecN& target) {
+  VecN rest = target - drive_.odometry();
+  VecN normals;
+  for (int i = 0; i < 3 && norm_of(rest) > 1e-6; ++i) {
+    const robot::MoveResult m = drive_.move_by(rest);
+    if (!m.blocked || m.contact_normal.size() != p_) break;
+    const VecN& n = m.contact_normal;
+    if (normals.size() != p_) normals = n;
+    else if (dot_of(normals, n) < 0.99 * norm_of(normals)) normals += n;  // another wall
+    rest = target - drive_.odometry();
+    rest -= dot_of(rest, n) * n;
+  }
+  return normals;
+}
+
+// The robot does not stay pressed against a wall: from the walls that stopped its last move
+// (`normals`, summed) and those it remembers touching where it stands now (a touch within 1 m
+// along the wall, and no farther out along its normal than kWallBackOff_m), it backs off by
+// kWallBackOff_m along their summed normal.
+void ContinuousTaxis::back_off(VecN normals) {
+  const VecN here = drive_.odometry();
+  for (const auto& t : touches_) {
+    const double out = dot_of(here - t.at, t.normal);
+    if (out >= kWallBackOff_m || norm_of(here - t.at - out * t.normal) > 1.0) continue;
+    if (normals.size() != p_) normals = t.normal;
+    else if (dot_of(normals, t.normal) < 0.99 * norm_of(normals)) normals += t.normal;
+  }
+  if (normals.size() == p_ && norm_of(normals) > 0.1) drive_.move_by(kWallBackOff_m * normals / norm_of(normals));
+}
+
+// Stop on the estimate. The straight way to an accepted peak is blocked (the ring around it went
+// through a door): back along the robot's own remembered path (at most history_m) to where it
+// passed nearest to the estimate, and straight from there.
 void ContinuousTaxis::stop_at(const VecN& estimate) {
-  drive_.move_by(estimate - drive_.odometry());
+  const VecN from = drive_.odometry();
+  VecN touched = go_straight(estimate);
+  if (accepted_ && touched.size() == p_ && norm_of(drive_.odometry() - estimate) > 0.5 && !history_.empty()) {
+    go_straight(from);
+    const auto path = history_.view();
+    std::size_t nearest = path.size() - 1;
+    for (std::size_t j = 0; j < path.size(); ++j)
+      if (norm_of(path[j].position - estimate) < norm_of(path[nearest].position - estimate)) nearest = j;
+    VecN last = drive_.odometry();
+    for (std::size_t j = path.size(); j-- > nearest;)
+      if (norm_of(path[j].position - last) >= 0.25) go_straight(path[j].position), last = path[j].position;
+    touched = go_straight(estimate);
+  }
+  back_off(touched);
   readings_.clear();
   source_.poll(drive_.now_s(), readings_);
   report_readings();

@@ -27,6 +27,13 @@ expect_in bench_quartic "$work/bench.out" "Skewed quartic"
 check bench_json "$bin" bench --runs 2 --quick --json --suite "$src/bench/scenarios" --no-quality
 expect_in bench_json_ratio "$work/bench_json.out" '"fdsa_over_spsa_loss"'
 check bad_suite_exit "bash" -c "'$bin' bench --runs 1 --suite '$work/nowhere' --no-quartic; [[ \$? -eq 2 ]]"
+# The rooms class (issue 25): its own table, here on two of its scenarios.
+mkdir -p "$work/rooms2"
+cp "$src/bench/scenarios/rooms/room_4x4_corner.yaml" "$src/bench/scenarios/rooms/two_rooms_door.yaml" "$work/rooms2/"
+check bench_rooms "$bin" bench --runs 2 --threads 2 --no-quality --no-quartic --rooms --rooms-suite "$work/rooms2"
+expect_in bench_rooms_table "$work/bench_rooms.out" "## Rooms"
+expect_in bench_rooms_row "$work/bench_rooms.out" "| two_rooms_door | continuous | 2 |"
+check bad_rooms_suite_exit "bash" -c "'$bin' bench --runs 1 --no-quality --no-quartic --rooms --rooms-suite '$work/nowhere'; [[ \$? -eq 2 ]]"
 # From a directory with no scenarios in it (the suite is found beside the binary or in the source).
 mkdir -p "$work/elsewhere"
 check bench_elsewhere "bash" -c "cd '$work/elsewhere' && '$bin' bench --runs 1 --json --no-quartic"

@@ -171,7 +171,9 @@ TEST(TaxisExperiment, ContinuousPeakCheckEscapesLocalPeaks) {
 // was heard around the peak (seek::fit_log_distance_peak) removes that bias. The fit changes only
 // what is reported, so the two runs are paired episode by episode, and McNemar's test applies: of
 // the episodes where exactly one estimate lies within r/2, the fit's must exceed the centroid's by 3
-// s.d. of Bin(b + c, 1/2). The old design target (95 % within r/2) held only with the fit handed the
+// s.d. of Bin(b + c, 1/2), on 300 episodes (150 until issue 25: sliding along walls instead of
+// following them leaves the fit's lead smaller, fit only 63-84 against centroid only 16-21 on
+// seeds 1-4 and 21, and 150 episodes no longer showed it at 3 s.d. on 2 of those 5 seeds). The old design target (95 % within r/2) held only with the fit handed the
 // world's d0; with the robot's own model the rate is about 0.92 (docs/continuous.md), so it is
 // recorded, not asserted (a binomial test against 0.95 failed on 1 of 5 seeds, rightly).
 TEST(TaxisExperiment, ContinuousPeakFitPutsTheEstimateOnTheNode) {
@@ -179,7 +181,7 @@ TEST(TaxisExperiment, ContinuousPeakFitPutsTheEstimateOnTheNode) {
     return load_scenario(std::filesystem::path(RFTAXIS_SOURCE_DIR) / "examples/office.yaml",
                          {{"taxis.algorithm", "continuous"}, {"taxis.continuous.fit_peak", fit}});
   };
-  const std::uint64_t n = 150;
+  const std::uint64_t n = 300;
   auto within_half = [&](const Scenario& s) {
     std::vector<bool> in;
     MonteCarloOptions o;

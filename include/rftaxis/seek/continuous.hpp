@@ -17,15 +17,22 @@
 // the ring when fewer than four sectors were heard; the highest sector, so that a wall's shadow
 // edge, low on one side only, does not pass). Below `min_prominence_db` the peak is rejected: the robot drives a straight leg
 // toward the least-visited direction and seeks again (a restart beyond the trap's basin).
-// Obstacles (seek, 2D): the robot senses only contact (a bumper: MoveResult). A move stopped by
-// contact slides on along the obstacle. When its heading points into what it touched it follows the
-// boundary, the gradient bug's way (McGuire et al., Science Robotics 2019): keeping the heading it
-// had as its preferred direction, it goes along the wall on the side that turns least from that
-// direction, pressing lightly into it and arcing around corners when contact is lost, until the
-// surface it touches no longer faces the preferred direction (the way is open: it seeks on from
-// there). Against endless circling it leaves the wall by a straight leg along the contact normal
-// after follow_limit_m of following, when it comes back to where it met the wall, or on a third
-// meeting at the same place (the second one follows the other side).
+// Obstacles (seek, 2D; issue 25): the robot senses only contact (a bumper: MoveResult). A wall is a
+// constraint of the climb: a move stopped by contact slides on along it, a command head-on into it
+// slides along it at speed (projected ascent), and the pass test uses the direction the robot makes
+// way in along the wall. Wedged where the fitted ascent points into the walls (a corner) counts as
+// a pass. So the climb ends at the wall's highest point, where a node on or near the wall is. The
+// peak check there accepts the ring's reachable sectors (two or more) once a wall cut the ring,
+// and a ring of half the radius in a room smaller than the ring. A rejected peak on a wall (the
+// node is behind it) is left by following the boundary, the gradient bug's way (McGuire et al.,
+// Science Robotics 2019): with the fitted ascent as its preferred direction, along the wall on the
+// side that turns least from it, pressing lightly into it and arcing around corners when contact
+// is lost, until the surface it touches no longer faces the preferred direction. Against endless
+// circling it leaves the wall by a straight leg along the contact normal after follow_limit_m of
+// following, when it comes back to where it met the wall, or on a third meeting at the same place
+// (the second one follows the other side). It goes back to an accepted estimate it cannot reach
+// straight (the ring went through a door) along its own remembered path, and never ends pressed
+// against a wall.
 #include <optional>
 #include <span>
 #include <vector>
@@ -97,11 +104,13 @@ struct ContinuousResult {
 
 /// The peak check: the mean of the (ascend-signed) values within R/3 of `centre` minus the highest
 /// of the means of six azimuth sectors (x-y plane) of the ring 2R/3 <= r <= 4R/3. nullopt when the
-/// disc or fewer than four sectors hold `min_sector` samples. For a node at the centre whose level
+/// disc or fewer than `min_sectors` sectors hold `min_sector` samples (four in the open; the
+/// controller accepts two once it has driven a ring that walls cut: a node on a wall or in a corner
+/// is heard from its free side only). For a node at the centre whose level
 /// falls monotonically with distance the result is at least the drop from R/3 to 2R/3 (9 dB for
 /// gamma = 3); a wall's shadow edge through the centre gives about 0 (the high side's sector).
 std::optional<double> peak_prominence_db(std::span<const optim::PlaneSample> samples, const VecN& centre,
-                                         double radius_m, int min_sector, double ascend = 1.0);
+                                         double radius_m, int min_sector, double ascend = 1.0, int min_sectors = 4);
 
 /// `on_position(odometry)` is called after every control step, `on_reading(reading, odometry at
 /// its time)` for every packet heard (for traces).

@@ -1,0 +1,34 @@
+# Rooms bench (issue 25): a 20 m x 10 m hall bounded by its walls; the node hangs 1.5 m below the north
+# wall, 1 m east of a 2 m wall stub (plasterboard, 5 dB, blocking) that stands out from that wall.
+seed: 51
+world:
+  dimensions: 2
+  bounds: {min: [-0.5, -0.5], max: [20.5, 10.5]}
+  walls:
+    - {from: [0, 0], to: [20, 0], loss_db: 8}
+    - {from: [20, 0], to: [20, 10], loss_db: 8}
+    - {from: [20, 10], to: [0, 10], loss_db: 8}
+    - {from: [0, 10], to: [0, 0], loss_db: 8}
+    - {from: [14, 10], to: [14, 8], loss_db: 5}     # the stub
+radio:
+  frequency_hz: 2.4e9
+  path_loss: {model: log_distance, exponent: 3.0, reference_distance_m: 1.0, reference_loss_db: 40.0}
+  shadowing: {sigma_db: 2.0, correlation_m: 5.0, min_scale_m: 5.0}
+  fading: {model: multipath, paths: 24, rician_k: 0.0}
+  noise_sigma_db: 2.0
+  quantization_db: 1.0
+  sensitivity_dbm: -95.0
+  packet_rate_hz: 30.0
+  packet_loss: 0.05
+nodes:
+  - {name: target, position: [15, 8.5], tx_power_dbm: 20.0}
+robot: {platform: ground, start: [3, 3], speed_mps: 0.5, motor_noise: 0.02, radius_m: 0.2}
+taxis:
+  algorithm: fdsa
+  estimator: linear_fit
+  gains: {a: 4.0, A: 10, alpha: 0.602, h: 0.75, gamma: 0.101}
+  max_step_m: 1.0
+  iterations: 100
+  packets_per_probe: 10
+objective: {seek: target}
+success_radius_m: 1.0
