@@ -164,9 +164,11 @@ class Searcher {
         break;
       }
       if (over_budget() || out.decisions >= max_decisions) {
+        // Not sure, out of budget: it ends on its best guess, c*, and says it is not sure.
         d.kind = "budget";
-        d.goal_m = here;
+        d.goal_m = best_;
         decided(d, post, out);
+        if (best) drive_along(plan(here, best->first), std::numeric_limits<double>::infinity());
         break;
       }
       std::vector<Vec2> path;
@@ -250,8 +252,9 @@ class Searcher {
   }
 
   // Drives the path (map frame) for replan_m; false when it could not move at all.
-  bool drive_along(const std::vector<Vec2>& path) {
-    double left = o_.replan_m;
+  // Drives along `path` for at most `limit_m` (a decision's replan_m by default), stopping at a contact.
+  bool drive_along(const std::vector<Vec2>& path, double limit_m = -1.0) {
+    double left = limit_m >= 0.0 ? limit_m : o_.replan_m;
     bool moved = false;
     for (std::size_t i = 1; i < path.size() && left > 1e-9; ++i) {
       Vec2 leg = path[i] - position();
