@@ -2,7 +2,8 @@
 // Writes into --out: the field heatmap, the fading line profile (the paper's Fig. 1), and one
 // taxis episode's trajectory over the field (trajectory.png, trajectory.csv), and the same world
 // with continuous taxis (trajectory_continuous.png); then continuous taxis in the Kolakowski flat, a
-// map_server floor plan (examples/flat.yaml: trajectory_flat.png).
+// map_server floor plan (examples/flat.yaml: trajectory_flat.png), and the belief search there
+// (trajectory_flat_search.png, its final belief under the path).
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -83,6 +84,15 @@ int run_demo(const DemoOptions& o) {
     std::cerr << "demo: the flat (map " << f.world.map_file << "), " << algorithm_label(f) << ": final error "
               << rf.final_error_m << " m after " << rf.path_length_m << " m of path, " << rf.contacts
               << " contacts -> " << (dir / "trajectory_flat.png").string() << "\n";
+    // The same flat with the belief search (docs/search.md): the final belief under the path.
+    const experiment::Scenario fs = experiment::load_scenario(root / "examples/flat.yaml", {{"taxis.algorithm", "search"}});
+    experiment::Trace st;
+    const auto rs = experiment::run_scenario_episode(fs, fs.seed, 0, &st);
+    render_trajectory(fs, fs.seed, 0, st, rs, dir / "trajectory_flat_search.png");
+    flat_picture += ", trajectory_flat_search.png";
+    std::cerr << "demo: the flat, search: final error " << rs.final_error_m << " m after " << rs.path_length_m
+              << " m of path, " << (rs.arrived ? "declared" : "not sure") << " ("
+              << rs.termination << ") -> " << (dir / "trajectory_flat_search.png").string() << "\n";
   } catch (const ConfigError& e) {
     std::cerr << "demo: skipping the flat: " << e.what() << "\n";
   }

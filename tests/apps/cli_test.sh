@@ -83,7 +83,8 @@ expect_in simulate_bad_set_msg "$work/simulate_bad_set.err" "taxis.iterations: m
 check simulate_missing_scenario 2 "$bin" simulate --runs 1 --scenario "$work/nope.yaml"
 # demo: the main job; every picture and the trajectory.
 check demo 0 "$bin" demo --out "$work/demo"
-for f in field_mean.png fading_line.png fading_line.csv trajectory.png trajectory.csv trajectory_continuous.png; do
+for f in field_mean.png fading_line.png fading_line.csv trajectory.png trajectory.csv trajectory_continuous.png \
+         trajectory_flat.png trajectory_flat_search.png; do
   nonempty "demo_$f" "$work/demo/$f"
 done
 check demo_bad_set 2 "$bin" demo --out "$work/demo_bad" --set radio.frequency_hz=0
