@@ -172,6 +172,7 @@ EpisodeResult run_scenario_episode(const Scenario& s, std::uint64_t master_seed,
   platform.flying = s.robot.platform == RobotSpec::Platform::kFlying;
   platform.speed_mps = s.robot.speed_mps;
   platform.motor_noise = s.robot.motor_noise;
+  platform.heading_noise_rad = s.robot.heading_noise_rad;
   platform.hover_jitter_m = s.robot.hover_jitter_m;
   platform.dimensions = s.world.dimensions;
   robot::SimulatedRobot robot(channel, s.measurement, platform, floor.plan, s.robot.start,
@@ -259,8 +260,13 @@ EpisodeResult run_scenario_episode(const Scenario& s, std::uint64_t master_seed,
   const seek::EpisodeSummary summary =
       seek::run_episode(objective, options, drive, robot, perturbation, observer, &search_map);
   const Vec3 final_position = robot.truth().position;
-  // The reported estimate, reached from where the robot stands by its local odometry.
-  const Vec3 estimate = s.world.clamp(final_position + to_vec3(summary.estimate - robot.odometry()));
+  // The reported estimate, reached from where the robot stands by its local odometry (turned by the
+  // heading the base has lost, robot.heading_noise_rad: the way it would drive there).
+  Vec3 local = to_vec3(summary.estimate - robot.odometry());
+  if (const double phi = robot.truth().heading_error_rad; phi != 0.0)
+    local = Vec3(std::cos(phi) * local.x() - std::sin(phi) * local.y(), std::sin(phi) * local.x() + std::cos(phi) * local.y(),
+                 local.z());
+  const Vec3 estimate = s.world.clamp(final_position + local);
   if (trace) trace->estimate_true = estimate;
   r.final_error_m = (final_position - optimum).norm();
   r.estimate_error_m = (estimate - optimum).norm();

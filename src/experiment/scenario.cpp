@@ -301,6 +301,9 @@ void read_robot(const MapReader& top, Scenario& s) {
   r.check("speed_mps", robot.speed_mps > 0.0 && robot.speed_mps <= 50.0, "must be in (0, 50] m/s");
   robot.motor_noise = r.number("motor_noise", robot.motor_noise);
   r.check("motor_noise", robot.motor_noise >= 0.0 && robot.motor_noise < 1.0, "must be in [0, 1) m/sqrt(m)");
+  robot.heading_noise_rad = r.number("heading_noise_rad", robot.heading_noise_rad);
+  r.check("heading_noise_rad", robot.heading_noise_rad >= 0.0 && robot.heading_noise_rad < 0.5,
+          "must be in [0, 0.5) rad/sqrt(m)");
   robot.hover_jitter_m = r.number("hover_jitter_m", robot.platform == RobotSpec::Platform::kFlying ? 0.1 : 0.0);
   r.check("hover_jitter_m", robot.hover_jitter_m >= 0.0 && robot.hover_jitter_m < 10.0, "must be in [0, 10) m");
   if (robot.platform == RobotSpec::Platform::kGround && robot.hover_jitter_m > 0.0)

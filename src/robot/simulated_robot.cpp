@@ -11,6 +11,8 @@ void PlatformSpec::validate() const {
   if (!(speed_mps > 0.0 && std::isfinite(speed_mps))) throw Error("robot.speed_mps: must be > 0");
   if (!(motor_noise >= 0.0 && std::isfinite(motor_noise))) throw Error("robot.motor_noise: must be >= 0");
   if (!(hover_jitter_m >= 0.0 && std::isfinite(hover_jitter_m))) throw Error("robot.hover_jitter_m: must be >= 0");
+  if (!(heading_noise_rad >= 0.0 && std::isfinite(heading_noise_rad)))
+    throw Error("robot.heading_noise_rad: must be >= 0");
   if (dimensions != 2 && dimensions != 3) throw Error("robot: dimensions must be 2 or 3");
 }
 
@@ -36,6 +38,15 @@ SimulatedRobot::SimulatedRobot(const radio::Channel& channel, const radio::Measu
   append_knot();
 }
 
+namespace {
+// v turned by `angle` about z (x-y plane); v itself when angle is 0 (bit-identical).
+Vec3 rotated_xy(const Vec3& v, double angle) {
+  if (angle == 0.0) return v;
+  const double c = std::cos(angle), s = std::sin(angle);
+  return Vec3(c * v.x() - s * v.y(), s * v.x() + c * v.y(), v.z());
+}
+}  // namespace
+
 void SimulatedRobot::append_knot() { path_.push_back({clock_s_, truth_.position, odometry_}); }
 
 MoveResult SimulatedRobot::move_by(const VecN& displacement_m) {
@@ -47,9 +58,13 @@ MoveResult SimulatedRobot::move_by(const VecN& displacement_m) {
   Vec3 error = Vec3::Zero();
   const double sd = platform_.motor_noise * std::sqrt(length);
   for (int i = 0; i < platform_.dimensions; ++i) error[i] = sd * motor_rng_.normal();
-  const world::Contact contact = floor_->sweep(truth_.position, d + error);
+  // The command as the base executes it in the world: turned by the heading it has lost.
+  if (platform_.heading_noise_rad > 0.0)
+    truth_.heading_error_rad += platform_.heading_noise_rad * std::sqrt(length) * motor_rng_.normal();
+  const Vec3 executed = rotated_xy(d, truth_.heading_error_rad);
+  const world::Contact contact = floor_->sweep(truth_.position, executed + error);
   const double f = contact.fraction;
-  const Vec3 true_step = f * (d + error);
+  const Vec3 true_step = f * (executed + error);
   // The robot believes it moved the part of the command its wheels did before the contact stopped it.
   odometry_ += f * d;
   truth_.path_length_m += true_step.norm();
@@ -71,7 +86,8 @@ MoveResult SimulatedRobot::move_by(const VecN& displacement_m) {
     ++truth_.blocked_moves;
     result.blocked = true;
     result.displacement_m = f * displacement_m;
-    result.contact_normal = from_vec3(contact.normal, platform_.dimensions);
+    // The bumper senses the contact in the robot's frame: in its odometry frame, turned back by -phi.
+    result.contact_normal = from_vec3(rotated_xy(contact.normal, -truth_.heading_error_rad), platform_.dimensions);
     if (contact_observer_ && onset) contact_observer_(clock_s_, truth_.position);
   }
   if (observer_) observer_(clock_s_, truth_.position, odometry_);

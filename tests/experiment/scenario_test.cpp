@@ -80,6 +80,8 @@ TEST(Scenario, ImpossibleValuesAreRejected) {
                                          {"taxis.algorithm", "gradient_magic", "taxis.algorithm"},
                                          {"objective.seek", "nobody", "objective.seek"},
                                          {"robot.start", "[1, 2, 3]", "robot.start"},
+                                         {"robot.heading_noise_rad", "-0.01", "robot.heading_noise_rad"},
+                                         {"robot.heading_noise_rad", "0.5", "robot.heading_noise_rad"},
                                          {"taxis.continuous.fit_peak", "maybe", "taxis.continuous.fit_peak"},
                                          {"taxis.continuous.weave_period_m", "0", "taxis.continuous.weave_period_m"}}) {
     const auto e = expect_error(kMinimal, {{c.path, c.value}});

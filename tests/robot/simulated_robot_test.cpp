@@ -51,6 +51,58 @@ TEST(SimulatedRobot, MotorNoiseVarianceGrowsWithDistance) {
   EXPECT_NEAR(var, expected, 5 * expected * std::sqrt(2.0 / n));
 }
 
+// Heading drift: the heading the odometry integrates departs from the true one by a random walk,
+// phi_k = sigma_h sqrt(ds) (z_1 + ... + z_k) after k moves of ds. Odometry reports the straight
+// command; the true path bends: its lateral offset after n moves is sum_k ds sin(phi_k), of
+// variance sigma_h^2 ds^3 n (n + 1) (2n + 1) / 6 for small angles (sin phi = phi within 0.2 % at
+// phi <= 0.1 rad, the spread here), and phi_n has variance sigma_h^2 n ds. Both within 5 s.e. of a
+// sample variance (relative s.e. sqrt(2 / trials)).
+TEST(SimulatedRobot, HeadingDriftBendsDeadReckoning) {
+  const auto ch = radio::Channel::realize(one_node(), 1);
+  const double sigma_h = 0.005, ds = 0.5;
+  const int n = 20, trials = 2000;
+  PlatformSpec p = ground(0.0);
+  p.heading_noise_rad = sigma_h;
+  double lateral2 = 0, heading2 = 0;
+  for (int i = 0; i < trials; ++i) {
+    SimulatedRobot r(ch, radio::MeasurementSpec{}, p, open_floor(), Vec3(2, 10, 0),
+                     derive_seed(7, static_cast<std::uint64_t>(i)), 2);
+    VecN d(2);
+    d << ds, 0.0;
+    for (int k = 0; k < n; ++k) r.move_by(d);
+    EXPECT_NEAR(r.odometry().x(), n * ds, 1e-9);  // it believes it drove straight
+    EXPECT_NEAR(r.odometry().y(), 0.0, 1e-12);
+    const double y = r.truth().position.y() - 10.0;
+    lateral2 += y * y;
+    heading2 += r.truth().heading_error_rad * r.truth().heading_error_rad;
+  }
+  const double tol = 5.0 * std::sqrt(2.0 / trials);
+  const double lateral = sigma_h * sigma_h * ds * ds * ds * n * (n + 1) * (2 * n + 1) / 6.0;
+  EXPECT_NEAR(lateral2 / trials, lateral, tol * lateral);
+  const double heading = sigma_h * sigma_h * n * ds;
+  EXPECT_NEAR(heading2 / trials, heading, tol * heading);
+}
+
+// With heading drift the bumper's contact normal reaches the robot in its own (odometry) frame: the
+// wall's normal turned back by the heading it has lost.
+TEST(SimulatedRobot, UnderHeadingDriftTheContactNormalIsInTheOdometryFrame) {
+  const auto ch = radio::Channel::realize(one_node(), 1);
+  const world::FloorPlan floor({{Vec2(10, 0), Vec2(10, 20)}}, Vec3(0, 0, 0), Vec3(20, 20, 0), 2, 0.2);
+  PlatformSpec p = ground(0.0);
+  p.heading_noise_rad = 0.02;  // phi ~ N(0, 0.2^2) over the 100 m command: it still meets the wall
+  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+    SimulatedRobot r(ch, radio::MeasurementSpec{}, p, floor, Vec3(5, 10, 0), seed, 2);
+    VecN d(2);
+    d << 100.0, 0.0;
+    const MoveResult m = r.move_by(d);
+    ASSERT_TRUE(m.blocked);
+    const double phi = r.truth().heading_error_rad;
+    EXPECT_NE(phi, 0.0);
+    EXPECT_NEAR(m.contact_normal.x(), -std::cos(phi), 1e-9) << "seed " << seed;
+    EXPECT_NEAR(m.contact_normal.y(), std::sin(phi), 1e-9) << "seed " << seed;
+  }
+}
+
 TEST(SimulatedRobot, StopsAtTheBoundsAndOdometryFeelsTheContact) {
   const auto ch = radio::Channel::realize(one_node(), 1);
   SimulatedRobot r(ch, radio::MeasurementSpec{}, ground(0.0), open_floor(), Vec3(18, 5, 0), 1, 2);

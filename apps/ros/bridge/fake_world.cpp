@@ -24,6 +24,7 @@ struct FakeWorld::Impl {
     robot::PlatformSpec p;
     p.speed_mps = s.robot.speed_mps;
     p.motor_noise = s.robot.motor_noise;
+    p.heading_noise_rad = s.robot.heading_noise_rad;
     p.dimensions = 2;
     return p;
   }

@@ -44,6 +44,8 @@ struct RobotSpec {
   double speed_mps = 0.5;
   /// Motor noise: std. dev. of the position error per sqrt(metre moved) [m/sqrt(m)] (random walk).
   double motor_noise = 0.02;
+  /// Odometry heading error per sqrt(metre moved) [rad/sqrt(m)] (random walk; 0: the heading never drifts).
+  double heading_noise_rad = 0.0;
   /// Flying only: std. dev. of hover position jitter around the commanded point, per axis [m].
   double hover_jitter_m = 0.0;
   /// The robot's footprint: a disc of this radius (a vertical cylinder of radius and half-height

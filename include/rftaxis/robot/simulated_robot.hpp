@@ -9,6 +9,11 @@
 // move). Odometry integrates what the robot believes it did, f times the commanded move: exact over
 // one move up to f e, drifting globally like a random walk. move_by reports f d, the contact and its
 // direction (MoveResult), as a base with wheel encoders and a bumper ring senses them.
+// Heading drift (heading_noise_rad > 0): the base's true heading departs from the one its odometry
+// integrates by a random walk in the distance moved, phi += N(0, heading_noise_rad^2 |d|) per move
+// (drawn after the move's position error, from the same motor stream; none when 0, so every stream
+// is as without it). A commanded move d then goes R(phi) d in the world, the odometry still counts
+// d, and the bumper's contact normal reaches the robot rotated by -phi: dead reckoning bends.
 // Packets: every node transmits at packet_rate_hz from its own phase; the reading is the channel at
 // the antenna position at that instant (the true path, interpolated), through the receiver model.
 // A flying robot's antenna is displaced by hover jitter, i.i.d. N(0, hover_jitter_m^2) per axis and
@@ -30,6 +35,7 @@ struct PlatformSpec {
   bool flying = false;
   double speed_mps = 0.5;
   double motor_noise = 0.02;      ///< [m / sqrt(m)]
+  double heading_noise_rad = 0.0; ///< [rad / sqrt(m)]: odometry heading error per sqrt(metre moved)
   double hover_jitter_m = 0.0;    ///< flying only
   int dimensions = 2;
   void validate() const;
@@ -50,6 +56,8 @@ struct TrueState {
   /// one contact, though the motor noise of each slide lifts it off by millimetres.
   long contacts = 0;
   long blocked_moves = 0;      ///< moves stopped by an obstacle
+  /// The true heading minus the one odometry integrates (x-y plane) [rad]: 0 without heading drift.
+  double heading_error_rad = 0.0;
 };
 
 class SimulatedRobot final : public Drive, public RssiSource {
