@@ -262,10 +262,7 @@ EpisodeResult run_scenario_episode(const Scenario& s, std::uint64_t master_seed,
   const Vec3 final_position = robot.truth().position;
   // The reported estimate, reached from where the robot stands by its local odometry (turned by the
   // heading the base has lost, robot.heading_noise_rad: the way it would drive there).
-  Vec3 local = to_vec3(summary.estimate - robot.odometry());
-  if (const double phi = robot.truth().heading_error_rad; phi != 0.0)
-    local = Vec3(std::cos(phi) * local.x() - std::sin(phi) * local.y(), std::sin(phi) * local.x() + std::cos(phi) * local.y(),
-                 local.z());
+  const Vec3 local = rotated_xy(to_vec3(summary.estimate - robot.odometry()), robot.truth().heading_error_rad);
   const Vec3 estimate = s.world.clamp(final_position + local);
   if (trace) trace->estimate_true = estimate;
   r.final_error_m = (final_position - optimum).norm();

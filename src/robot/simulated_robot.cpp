@@ -38,15 +38,6 @@ SimulatedRobot::SimulatedRobot(const radio::Channel& channel, const radio::Measu
   append_knot();
 }
 
-namespace {
-// v turned by `angle` about z (x-y plane); v itself when angle is 0 (bit-identical).
-Vec3 rotated_xy(const Vec3& v, double angle) {
-  if (angle == 0.0) return v;
-  const double c = std::cos(angle), s = std::sin(angle);
-  return Vec3(c * v.x() - s * v.y(), s * v.x() + c * v.y(), v.z());
-}
-}  // namespace
-
 void SimulatedRobot::append_knot() { path_.push_back({clock_s_, truth_.position, odometry_}); }
 
 MoveResult SimulatedRobot::move_by(const VecN& displacement_m) {

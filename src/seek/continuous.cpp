@@ -227,6 +227,9 @@ class ContinuousTaxis {
   void unstick();
   bool pressed_uphill() const;
   void pinned();
+  void record_pass();
+  bool pressing_into_wall(const VecN& direction) const;
+  bool follow_false_peak();
   VecN along_track() const;
   void hear();
   void update_window();
@@ -408,7 +411,7 @@ void ContinuousTaxis::drive_weave() {
   // Against a wall (touched within the last half metre, 2D) a command nearly head-on into it
   // slides along it at speed, on the side of its own tangential part: projected ascent, the wall
   // a constraint of the climb (a node on or behind the wall has its peak there).
-  if (p_ == 2 && path_ - contact_path_ <= 0.5 && dot_of(dir, last_normal_) < 0.0) {
+  if (pressing_into_wall(dir)) {
     const VecN along = rotated_xy(last_normal_, kPi / 2);
     const double t = dir.dot(along);
     if (std::abs(t) < 0.2) dir = (t >= 0.0 ? 1.0 : -1.0) * along;
@@ -589,17 +592,27 @@ bool ContinuousTaxis::pressed_uphill() const {
 // seeking (it cannot go further up), nothing while orbiting (the orbit ends on commanded path).
 void ContinuousTaxis::pinned() {
   stalled_ = 0;
-  if (mode_ != Mode::kSeek) return;
+  if (mode_ == Mode::kSeek) record_pass();
+}
+
+// A pass here. Passes around one optimum come close together; a pass far from the previous one (a
+// wall's shadow edge, a shadowing bump left behind) starts the count again.
+void ContinuousTaxis::record_pass() {
   const bool near_last = k_ > 0 && (here_ - last_pass_position_).norm() <= o_.window_m;
   k_ = near_last ? k_ + 1 : 1;
   last_pass_path_ = path_;
   last_pass_position_ = here_;
 }
 
+// `direction` points into the wall touched within the last half metre of path (2D).
+bool ContinuousTaxis::pressing_into_wall(const VecN& direction) const {
+  return p_ == 2 && path_ - contact_path_ <= 0.5 && dot_of(direction, last_normal_) < 0.0;
+}
+
 // The direction the robot makes way in: its heading, or against a wall it presses into, the
 // heading's part along the wall (empty when it presses head-on).
 VecN ContinuousTaxis::along_track() const {
-  if (!(p_ == 2 && path_ - contact_path_ <= 0.5 && dot_of(heading_, last_normal_) < 0.0)) return heading_;
+  if (!pressing_into_wall(heading_)) return heading_;
   VecN t = heading_ - dot_of(heading_, last_normal_) * last_normal_;
   if (t.norm() < 0.2) return VecN();
   return t / t.norm();
@@ -658,14 +671,7 @@ void ContinuousTaxis::count_passes(optim::PlaneFit& fit) {
   for (int i = 0; i < p_; ++i)
     for (int j = 0; j < p_; ++j) variance += track[i] * fit.covariance(i, j) * track[j];
   const double se_along = inflation * std::sqrt(std::max(0.0, variance));
-  if (along < -2.0 * se_along) {
-    // Passes around one optimum come close together; a pass far from the previous one (a wall's
-    // shadow edge, a shadowing bump left behind) starts the count again.
-    const bool near_last = k_ > 0 && (here_ - last_pass_position_).norm() <= o_.window_m;
-    k_ = near_last ? k_ + 1 : 1;
-    last_pass_path_ = path_;
-    last_pass_position_ = here_;
-  }
+  if (along < -2.0 * se_along) record_pass();
 }
 
 // Lingering: after a pass, a whole window of path driven without leaving the pass's neighbourhood
@@ -687,11 +693,7 @@ void ContinuousTaxis::maybe_arrive() {
   if (near_rejected(here_centre)) {
     // Back on a wall's false peak: follow the wall again (the other side at a second meeting
     // there, leave it at a third), without orbiting it again.
-    if (path_ - contact_path_ <= window_m_ && desired_.size() == p_ && meet_obstacle(last_normal_, desired_)) {
-      k_ = 0;
-      recent_.clear();
-      return;
-    }
+    if (path_ - contact_path_ <= window_m_ && follow_false_peak()) return;
     escape_from(here_centre);
   } else {
     mode_ = Mode::kOrbit;
@@ -739,12 +741,7 @@ bool ContinuousTaxis::judge() {
   rejected_.push_back({candidate_, prom ? value : std::numeric_limits<double>::quiet_NaN()});
   ++out_.rejected_peaks;
   // A wall holds the false peak and the field points into it: go round it (the gradient bug).
-  if (walled && desired_.size() == p_ && meet_obstacle(last_normal_, desired_)) {
-    k_ = 0;
-    recent_.clear();
-    return false;
-  }
-  escape_from(candidate_);
+  if (!(walled && follow_false_peak())) escape_from(candidate_);
   return false;
 }
 
@@ -778,6 +775,15 @@ bool ContinuousTaxis::accept(std::span<const optim::PlaneSample> heard) {
     if (const auto fit = fit_log_distance_peak(heard, candidate_, fo)) candidate_ = fit->position;
   }
   return accepted_ = true;
+}
+
+// A false peak on the wall last touched, where the field points into it: follow the wall toward the
+// fitted ascent (meet_obstacle) and seek afresh after it. False: the field does not point into it.
+bool ContinuousTaxis::follow_false_peak() {
+  if (desired_.size() != p_ || !meet_obstacle(last_normal_, desired_)) return false;
+  k_ = 0;
+  recent_.clear();
+  return true;
 }
 
 // Reject the peak at `from`: a straight leg toward the least-visited direction, then seek anew.

@@ -606,7 +606,9 @@ TEST(GridPlanner, ABoundedWavefrontIsExactWithinItsBoundAndInfiniteBeyond) {
         EXPECT_EQ(bounded[i], kInf) << "seed " << seed << " cell " << i;
       }
     }
-    if (std::any_of(full.begin(), full.end(), [](double d) { return d == 0.0; })) EXPECT_GT(inside, 0);
+    if (std::any_of(full.begin(), full.end(), [](double d) { return d == 0.0; })) {
+      EXPECT_GT(inside, 0);
+    }
   }
 }
 
